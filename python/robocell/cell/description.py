@@ -14,11 +14,12 @@ in ``units.angle`` (default mm and deg), masses kg, times s. Internally everythi
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from os import PathLike
 from pathlib import Path
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError, model_validator
 
 from robocell import _native
 from robocell.errors import ModelError
@@ -148,11 +149,34 @@ class MotionSpec(_Strict):
     samples: int = Field(60, ge=10, le=2000)
 
 
+class CellRobot(RobotSpec):
+    """One robot of a cell with several robots (``robots:``): the robot fields plus its
+    ``id``, the equipment group it serves, and optionally its own grippers, scene and
+    service order. Two consecutive robots along the route share one transfer position
+    (equipment of kind ``transfer_table`` in both groups): the first puts the part there,
+    the second takes it."""
+
+    id: str
+    #: Equipment ids this robot serves: its machines, stores, storage positions and the
+    #: transfer position(s) it shares with its neighbours along the route.
+    serves: list[str] = Field(min_length=2)
+    #: The robot's grippers; default: the cell's ``grippers``.
+    grippers: list[Gripper] | None = Field(None, min_length=1, max_length=2)
+    #: The robot's service scene; default: the cell's ``scene``.
+    scene: Scene | None = None
+    #: The robot's own service order (see ``Cell.order``).
+    order: list[str] | None = None
+
+
 class Cell(_Strict):
     name: str
     description: str = ""
     units: Units = Units()
-    robot: RobotSpec
+    #: The robot of a one-robot cell (give either ``robot`` or ``robots``).
+    robot: RobotSpec | None = None
+    #: Several robots, each serving its equipment group, linked by transfer positions
+    #: (at least two; give either ``robot`` or ``robots``).
+    robots: list[CellRobot] | None = Field(None, min_length=2)
     grippers: list[Gripper] = Field(default_factory=lambda: [Gripper(id="G1")], min_length=1, max_length=2)
     part: Part = Part()
     equipment: list[Equipment] = Field(min_length=2)
@@ -171,6 +195,31 @@ class Cell(_Strict):
     criterion: Criterion = "duration"
     #: Number of cycles shown in the timing diagram.
     cycles_shown: int = Field(2, ge=1, le=10)
+    # What a take from ``input`` grips: "blank" for an input store; for the station of a
+    # robot fed through a transfer position, the last machine before it (the part from
+    # TO1). Set by robocell.cell.stations when it splits a several-robot cell.
+    _incoming: str = PrivateAttr(default="blank")
+
+    @model_validator(mode="after")
+    def _one_robot_field(self) -> Cell:
+        if (self.robot is None) == (self.robots is None):
+            raise ValueError(
+                "give either `robot` (one robot) or `robots` (several robots), not both or neither"
+            )
+        return self
+
+    @property
+    def incoming(self) -> str:
+        """The item a take from ``input`` grips ("blank", or the machine the part left)."""
+        return self._incoming
+
+    @property
+    def the_robot(self) -> RobotSpec:
+        """The robot of a one-robot cell (a several-robot cell is planned station by
+        station, each station a one-robot cell)."""
+        if self.robot is None:
+            raise ModelError("this cell has several robots (`robots`); plan it with robocell.cell.plan_cell")
+        return self.robot
 
 
 ZONE_GROUPS: dict[int, tuple[Direction, ...]] = {
@@ -196,15 +245,25 @@ ZONE_GROUPS: dict[int, tuple[Direction, ...]] = {
 class LoadedCell:
     """A validated cell description with its file name and field positions."""
 
-    def __init__(self, cell: Cell, file: str, marks: dict[str, tuple[int, int]], base_dir: Path) -> None:
+    def __init__(
+        self,
+        cell: Cell,
+        file: str,
+        marks: dict[str, tuple[int, int]],
+        base_dir: Path,
+        remap: Callable[[str], str] | None = None,
+    ) -> None:
         self.cell = cell
         self.file = file
         self.marks = marks
         self.base_dir = base_dir
+        #: Field path of this cell → field path in the file (identity for a file's own
+        #: cell; a station of a several-robot cell maps ``robot`` → ``robots[1]`` …).
+        self.remap = remap or (lambda path: path)
 
     def error(self, path: str, message: str) -> ModelError:
         """A ModelError located at a field path (nearest enclosing path with a position)."""
-        return located_error(self.file, self.marks, path, message)
+        return located_error(self.file, self.marks, self.remap(path), message)
 
     def equipment(self, eid: str) -> Equipment:
         for e in self.cell.equipment:
@@ -277,11 +336,15 @@ def _model_at(path: str) -> type[BaseModel] | None:
         field = model.model_fields.get(part)
         if field is None:
             return None
-        ann = field.annotation
-        args = getattr(ann, "__args__", ())
-        cand = [a for a in (ann, *args) if isinstance(a, type) and issubclass(a, BaseModel)]
+        cand = [a for a in _leaf_types(field.annotation) if isinstance(a, type) and issubclass(a, BaseModel)]
         model = cand[0] if cand else None
     return model
+
+
+def _leaf_types(ann: Any) -> list[Any]:
+    """The types inside an annotation (``list[CellRobot] | None`` → CellRobot, NoneType)."""
+    args = getattr(ann, "__args__", ())
+    return [ann] if not args else [t for a in args for t in _leaf_types(a)]
 
 
 def load_cell(path: str | PathLike[str]) -> LoadedCell:
@@ -326,11 +389,23 @@ def check_references(lc: LoadedCell) -> None:
     for k, s in enumerate(c.storage):
         if s not in ids or c.equipment[ids[s]].kind != "storage":
             raise lc.error(f"storage[{k}]", f"`{s}` is not a storage position of the equipment list")
+    if c.robots is not None:
+        # Grippers and scenes are the stations' business (robocell.cell.stations checks
+        # each robot's equipment group as a one-robot cell).
+        _check_zone_groups(lc)
+        from robocell.cell.stations import split_stations
+
+        split_stations(lc)
+        return
     if c.scene == "two_grippers" and len(c.grippers) != 2:
         raise lc.error("scene", "the two_grippers scene needs two grippers in `grippers`")
     if c.scene == "one_gripper_storage" and not c.storage:
         raise lc.error("scene", "the one_gripper_storage scene needs `storage` positions")
-    for i, e in enumerate(c.equipment):
+    _check_zone_groups(lc)
+
+
+def _check_zone_groups(lc: LoadedCell) -> None:
+    for i, e in enumerate(lc.cell.equipment):
         if e.zone_group is not None:
             if e.zone_group not in ZONE_GROUPS:
                 raise lc.error(

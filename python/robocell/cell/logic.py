@@ -778,7 +778,7 @@ def custom_cycle(cell: Cell, order: Sequence[str | tuple[str, ...]], scene: str 
                 f"order[{k}] = {entry!r}: unknown gripper `{g}`; the cell has {', '.join(state)}"
             )
         if action in ("take", "unload"):
-            item = e_id if eq[e_id].kind == "machine" else "blank"
+            item = e_id if eq[e_id].kind == "machine" else (cell.incoming if e_id == cell.input else "blank")
             state[g] = item
         else:
             item = state[g] or "blank"

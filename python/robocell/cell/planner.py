@@ -104,7 +104,7 @@ class CellPlan:
 # ---- the robot placed in the cell ----------------------------------------------------
 def cell_robot(lc: LoadedCell) -> Robot:
     """The robot with its base at the cell's ``robot.base`` and the gripper centre as tool."""
-    spec = lc.cell.robot
+    spec = lc.cell.the_robot
     candidate = lc.base_dir / spec.model
     robot = Robot.load(candidate if candidate.suffix and candidate.exists() else spec.model)
     d = robot.to_dict()
@@ -125,7 +125,7 @@ def drive_limits(lc: LoadedCell, robot: Robot) -> tuple[Array, Array, Array, lis
     """Velocity and acceleration limits the cell may use (the drives' limits times the
     cell's fractions; the cell's defaults where the robot file gives none) and the
     effort limits (NaN where none)."""
-    spec = lc.cell.robot
+    spec = lc.cell.the_robot
     warnings = []
     v, a = robot.velocity_limits.copy(), robot.acceleration_limits.copy()
     for name, arr, default in (
@@ -144,7 +144,7 @@ def drive_limits(lc: LoadedCell, robot: Robot) -> tuple[Array, Array, Array, lis
 
 
 def posture(lc: LoadedCell, robot: Robot) -> Array:
-    p = lc.cell.robot.posture
+    p = lc.cell.the_robot.posture
     if p is None:
         lim = np.where(np.isfinite(robot.qlim), robot.qlim, 0.0)
         return lim.mean(axis=1)
@@ -353,8 +353,8 @@ def _line(
     path = CartesianPath.line(start, end)
     cs = path.sample(
         max(samples // 4, 8),
-        vmax=lc.cell.robot.cartesian_speed * ls,
-        amax=lc.cell.robot.cartesian_acceleration * ls,
+        vmax=lc.cell.the_robot.cartesian_speed * ls,
+        amax=lc.cell.the_robot.cartesian_acceleration * ls,
     )
     tr = robot.track(cs.poses, cs.t, q0)
     if not tr.success:

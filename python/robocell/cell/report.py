@@ -144,10 +144,10 @@ def render_html(result: Mapping[str, Any], progress: Callable[[str], None] | Non
     builders: dict[str, Callable[[Mapping[str, Any]], str]] = {
         "summary": _summary,
         "layout": _layout,
-        "moves": _moves,
-        "joints": _joints,
-        "forces": _forces,
-        "variants": _variants,
+        "moves": _per_station(_moves),
+        "joints": _per_station(_joints),
+        "forces": _per_station(_forces),
+        "variants": _per_station(_variants),
         "petri": _petri,
         "timing": _timing,
     }
@@ -181,6 +181,22 @@ def render_html(result: Mapping[str, Any], progress: Callable[[str], None] | Non
 
 
 # ---------------------------------------------------------------------------- helpers
+
+
+def _per_station(build: Callable[[Mapping[str, Any]], str]) -> Callable[[Mapping[str, Any]], str]:
+    """A section drawn once per robot for a several-robot cell (``stations`` in the
+    result: each one a one-robot result), else once."""
+
+    def drawn(r: Mapping[str, Any]) -> str:
+        stations = [_dict(s) for s in _list(r.get("stations"))]
+        if not stations:
+            return build(r)
+        return "\n".join(
+            f"<h3>Robot {_e(s.get('robot', '?'))}</h3>\n{build({**s, 'cell': r.get('cell')})}"
+            for s in stations
+        )
+
+    return drawn
 
 
 def _e(s: Any) -> str:
@@ -340,7 +356,8 @@ def _summary(r: Mapping[str, Any]) -> str:
     parts.append(_kv(rows))
     phases = _dict(r.get("phases_ms"))
     if phases:
-        total = sum(float(v) for v in phases.values() if isinstance(v, (int, float)))
+        # nested phases ("plan.ik", "R1.plan") are parts of a top-level one
+        total = sum(float(v) for k, v in phases.items() if isinstance(v, (int, float)) and "." not in k)
         prow = [[_e(k), _num(v, 1)] for k, v in phases.items()] + [
             ["<b>total</b>", f"<b>{_num(total, 1)}</b>"]
         ]
@@ -382,13 +399,13 @@ def _layout(r: Mapping[str, Any]) -> str:
                 _e(e.get("zone_group") or "—"),
             ]
         )
-    robot = _dict(layout.get("robot"))
-    note = ""
-    if robot:
-        note = (
-            f"<p>Robot <b>{_e(robot.get('name', '—'))}</b>, reach {_num(robot.get('reach'), 0, 1000.0)} mm "
-            "(dashed circle around the base).</p>"
-        )
+    robots = [_dict(x) for x in _list(layout.get("robots"))] or [_dict(layout.get("robot"))]
+    note = "".join(
+        f"<p>Robot <b>{_e(((rb.get('id') + ': ') if rb.get('id') else '') + str(rb.get('name', '—')))}</b>, "
+        f"reach {_num(rb.get('reach'), 0, 1000.0)} mm (dashed circle around the base).</p>"
+        for rb in robots
+        if rb
+    )
     table = _table(
         [
             "id",
@@ -820,7 +837,40 @@ def _timing(r: Mapping[str, Any]) -> str:
                 ),
             )
         )
+    for rid, rt in _dict(t.get("robots")).items():
+        rt = _dict(rt)
+        rows.append(
+            (
+                f"robot {_e(rid)} per cycle",
+                ", ".join(
+                    f"{_e(rp.KIND_LABELS.get(k, k))} {_num(rt.get(k), 2)} s"
+                    for k in ("moving_loaded", "moving_empty", "working_in_zone", "waiting")
+                ),
+            )
+        )
     out.append("<h3>Cycle time</h3>" + _kv(rows))
+    stations = [_dict(x) for x in _list(t.get("stations"))]
+    if stations:
+        out.append(
+            "<h3>Stations (one robot each, linked by transfer positions)</h3>"
+            "<p>Each robot's own cycle time assumes its transfer positions are always ready; "
+            "the cell's cycle time is the slowest station's or a transfer's.</p>"
+            + _table(
+                ["robot", "scene", "machines", "takes from", "puts into", "own cycle time [s]"],
+                [
+                    [
+                        _e(x.get("robot", "?")),
+                        _e(x.get("scene", "—")),
+                        _e(", ".join(map(str, _list(x.get("machines"))))),
+                        _e(x.get("takes_from") or "—"),
+                        _e(x.get("puts_into") or "—"),
+                        _num(x.get("cycle_time_alone"), 3),
+                    ]
+                    for x in stations
+                ],
+                numeric=[False, False, False, False, False, True],
+            )
+        )
     util, idle = _dict(t.get("utilization")), _dict(t.get("idle"))
     res = list(dict.fromkeys([*util.keys(), *idle.keys()]))
     if res:

@@ -39,6 +39,7 @@ KIND_COLOURS = {
     "working_in_zone": "#7048e8",
     "machining": "#2f9e44",
     "idle": "#dee2e6",
+    "holding": "#74c0fc",
 }
 KIND_LABELS = {
     "moving_loaded": "moving with a part",
@@ -47,6 +48,7 @@ KIND_LABELS = {
     "working_in_zone": "working in a machine zone",
     "machining": "machining",
     "idle": "idle",
+    "holding": "transfer position holds a part",
 }
 #: At most this many samples per move are drawn (the SVG stays small).
 MAX_SAMPLES = 300
@@ -122,17 +124,31 @@ def layout_svg(
     reach_mm = float(robot["reach"]) * 1000.0 if robot.get("reach") is not None else None
     scale = 0.12 * (reach_mm if reach_mm else 1000.0)
 
-    base = _arr(robot.get("base"), 2)
-    if base is not None and base.shape == (4, 4):
+    for k, rb in enumerate(layout.get("robots") or [robot]):
+        base = _arr(rb.get("base"), 2)
+        if base is None or base.shape != (4, 4):
+            continue
+        reach = float(rb["reach"]) * 1000.0 if rb.get("reach") is not None else None
         bx, by = base[0, 3] * 1000.0, base[1, 3] * 1000.0
-        ax.plot([bx], [by], "s", color="0.15", ms=10, zorder=5, label="robot base")
-        _axes_glyph(ax, base, scale * 0.8, str(robot.get("name") or "robot"), "0.15")
+        ax.plot([bx], [by], "s", color="0.15", ms=10, zorder=5, label="robot base" if k == 0 else None)
+        name = f"{rb['id']} {rb.get('name') or ''}" if rb.get("id") else str(rb.get("name") or "robot")
+        _axes_glyph(ax, base, scale * 0.8, name, "0.15")
         pts.append(np.array([bx, by]))
-        if reach_mm:
+        if reach:
             from matplotlib.patches import Circle
 
-            ax.add_patch(Circle((bx, by), reach_mm, fill=False, ls="--", lw=1.0, color="0.45", label="reach"))
-            pts += [np.array([bx - reach_mm, by - reach_mm]), np.array([bx + reach_mm, by + reach_mm])]
+            ax.add_patch(
+                Circle(
+                    (bx, by),
+                    reach,
+                    fill=False,
+                    ls="--",
+                    lw=1.0,
+                    color="0.45",
+                    label="reach" if k == 0 else None,
+                )
+            )
+            pts += [np.array([bx - reach, by - reach]), np.array([bx + reach, by + reach])]
 
     first_point = first_approach = True
     for e in equipment:

@@ -14,7 +14,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from os import PathLike
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -26,6 +26,9 @@ from robocell.cell.scenes import SCENES, ServiceCycle, service_cycle, with_durat
 from robocell.errors import RobocellError
 
 Progress = Callable[[str], None]
+
+if TYPE_CHECKING:
+    from robocell.cell.linked import LinkedResult
 
 
 def _quiet(_: str) -> None:
@@ -88,12 +91,29 @@ def _plan_scene(lc: LoadedCell, scene: str) -> tuple[CellPlan, ServiceCycle]:
 
 def plan_cell(
     cell: str | PathLike[str] | LoadedCell, scene: str | None = None, progress: Progress = _quiet
-) -> CellResult:
+) -> CellResult | LinkedResult:
     """Plan, verify and time a cell; ``scene`` overrides the file's (``auto`` picks the
-    fastest scene that works). Every applicable scene is planned and compared."""
+    fastest scene that works). Every applicable scene is planned and compared.
+
+    A cell with several robots (``robots:``) is planned station by station and verified
+    and timed as a whole: the result is a :class:`robocell.cell.linked.LinkedResult`."""
     t0 = time.perf_counter()
     lc = cell if isinstance(cell, LoadedCell) else load_cell(cell)
-    phases = {"read": (time.perf_counter() - t0) * 1e3}
+    read_ms = (time.perf_counter() - t0) * 1e3
+    if lc.cell.robots is not None:
+        from robocell.cell.linked import plan_linked
+
+        linked = plan_linked(lc, scene, progress)
+        linked.phases_ms = {"read": read_ms, **linked.phases_ms}
+        return linked
+    res = plan_one_robot(lc, scene, progress)
+    res.phases_ms = {"read": read_ms, **res.phases_ms}
+    return res
+
+
+def plan_one_robot(lc: LoadedCell, scene: str | None = None, progress: Progress = _quiet) -> CellResult:
+    """The one-robot pipeline of :func:`plan_cell` (also each station of a several-robot cell)."""
+    phases: dict[str, float] = {}
     wanted = "custom" if (scene is None and lc.cell.order) else (scene or lc.cell.scene)
     if wanted not in (*SCENES, "auto", "custom"):
         raise lc.error("scene", f"unknown scene `{wanted}`; use one of {', '.join(SCENES)} or auto")

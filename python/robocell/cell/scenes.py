@@ -80,18 +80,18 @@ class ServiceCycle:
 
 
 def _ops_one_gripper(c: Cell, storage: str | None) -> list[tuple[Action, str, str]]:
-    m = c.route
+    m, inc = c.route, c.incoming
     ops: list[tuple[Action, str, str]] = [("unload", m[-1], m[-1]), ("put", c.output, m[-1])]
     for j in range(len(m) - 2, -1, -1):
         ops += [("unload", m[j], m[j]), ("load", m[j + 1], m[j])]
     if storage is None:
-        ops += [("take", c.input, "blank"), ("load", m[0], "blank")]
+        ops += [("take", c.input, inc), ("load", m[0], inc)]
     else:
         ops += [
-            ("take", storage, "blank"),
-            ("load", m[0], "blank"),
-            ("take", c.input, "blank"),
-            ("put", storage, "blank"),
+            ("take", storage, inc),
+            ("load", m[0], inc),
+            ("take", c.input, inc),
+            ("put", storage, inc),
         ]
     return ops
 
@@ -120,8 +120,8 @@ def _two_grippers(c: Cell) -> ServiceCycle:
         hold[grip] = None if action in ("put", "load") else ("blank" if item == "blank" else "part")
         ops.append(Operation(action, eq, grip, tuple(hold.items()), item=item))
 
-    op("take", c.input, g[0], "blank")
-    carrying, item = g[0], "blank"
+    op("take", c.input, g[0], c.incoming)
+    carrying, item = g[0], c.incoming
     for mach in c.route:
         free = g[1] if carrying == g[0] else g[0]
         op("unload", mach, free, mach)

@@ -28,7 +28,7 @@ from the start of the shown window.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -47,7 +47,7 @@ from robocell.errors import InputError, LimitError
 from robocell.petri import Firing
 
 ROBOT = "robot"
-KINDS = ("moving_loaded", "moving_empty", "waiting", "working_in_zone", "machining", "idle")
+KINDS = ("moving_loaded", "moving_empty", "waiting", "working_in_zone", "machining", "idle", "holding")
 
 
 @dataclass(frozen=True)
@@ -257,26 +257,10 @@ def time_cycle(
     if len(starts) < n_show + 1:
         raise LimitError("the simulation did not reach the cycles to show; raise max_firings")
     t0, t1 = starts[0], starts[n_show]
-    gantt = _gantt(cell, cycle, cn, trace, t0, t1)
+    gantt = gantt_segments(cell, cycle, cn, trace, t0, t1)
 
-    steps = cycle.steps
-    held = held_before_steps(cycle)
-    moving_loaded = sum(
-        s.duration
-        for i, s in enumerate(steps)
-        if isinstance(s, Move) and any(v is not None for v in held[i].values())
-    )
-    moving_empty = sum(s.duration for s in steps if isinstance(s, Move)) - moving_loaded
-    in_zone = sum(s.duration for s in steps if isinstance(s, Operation))
-    robot = RobotTime(
-        robot_total, moving_loaded, moving_empty, in_zone, t_cycle - robot_total, robot_total / t_cycle
-    )
-    eq = {e.id: e for e in cell.equipment}
-    machines = {}
-    for mid in cell.route:
-        loads = sum(1 for s in cycle.operations if s.equipment == mid and s.action in ("load", "put"))
-        proc = eq[mid].processing_time * loads
-        machines[mid] = MachineTime(mid, loads, proc, t_cycle - proc, proc / t_cycle)
+    robot = robot_time(cycle, t_cycle)
+    machines = machine_times(cell, cycle, t_cycle)
     parts = sum(1 for s in cycle.operations if s.action == "put" and s.equipment == cell.output)
     circuits = _circuits(cell, cycle, cn)
     best = max(circuits, key=lambda k: circuits[k])
@@ -299,9 +283,37 @@ def time_cycle(
     )
 
 
-def _gantt(
-    cell: Cell, cycle: ServiceCycle, cn: CellNet, trace: list[Firing], t0: float, t1: float
+def robot_time(cycle: ServiceCycle, t_cycle: float) -> RobotTime:
+    """The robot's time per cycle split by activity, for a cycle time ``t_cycle`` (s)."""
+    steps = cycle.steps
+    held = held_before_steps(cycle)
+    busy = sum(float(s.duration) for s in steps)
+    moving_loaded = sum(
+        s.duration
+        for i, s in enumerate(steps)
+        if isinstance(s, Move) and any(v is not None for v in held[i].values())
+    )
+    moving_empty = sum(s.duration for s in steps if isinstance(s, Move)) - moving_loaded
+    in_zone = sum(s.duration for s in steps if isinstance(s, Operation))
+    return RobotTime(busy, moving_loaded, moving_empty, in_zone, t_cycle - busy, busy / t_cycle)
+
+
+def machine_times(cell: Cell, cycle: ServiceCycle, t_cycle: float) -> dict[str, MachineTime]:
+    """Each route machine's processing and idle time per cycle (s)."""
+    eq = {e.id: e for e in cell.equipment}
+    machines = {}
+    for mid in cell.route:
+        loads = sum(1 for s in cycle.operations if s.equipment == mid and s.action in ("load", "put"))
+        proc = eq[mid].processing_time * loads
+        machines[mid] = MachineTime(mid, loads, proc, t_cycle - proc, proc / t_cycle)
+    return machines
+
+
+def gantt_segments(
+    cell: Cell, cycle: ServiceCycle, cn: CellNet, trace: Sequence[Firing], t0: float, t1: float
 ) -> list[Segment]:
+    """The straightened-trajectory diagram of one robot's cycle over [t0, t1] of a trace
+    (robot segments under the resource :data:`ROBOT`, then one row per route machine)."""
     steps = cycle.steps
     held = held_before_steps(cycle)
     words = {t.id: (t.description or t.name) for t in cn.net.transitions}

@@ -4,8 +4,13 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from robocell.cli._common import print_json
+
+if TYPE_CHECKING:
+    from robocell.cell.linked import LinkedResult
+    from robocell.cell.run import CellResult
 
 
 def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -28,31 +33,36 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     c.set_defaults(func=check)
 
 
-def _summary(res) -> list[str]:  # type: ignore[no-untyped-def]
-    t = res.timing.to_dict() if hasattr(res.timing, "to_dict") else {}
-    lines = [f"cell: {res.loaded.cell.name}  scene: {res.scene}"]
-    unplanned = sum(1 for pm in res.plan.moves if pm.chosen is None)
+def _summary(res: CellResult | LinkedResult) -> list[str]:
+    """The run in a few lines, read from the result dict (one- and several-robot cells alike)."""
+    d = res.to_dict()
+    t, v = d.get("timing") or {}, d.get("petri") or {}
+    lines = [f"cell: {d['cell']['name']}  scene: {d['cell']['scene']}"]
+    unplanned = sum(1 for m in d["moves"] if m.get("variant") is None)
     if unplanned:
         lines.append(f"cycle time: not available — {unplanned} move(s) could not be planned")
-    elif "cycle_time" in t:
+    elif t.get("cycle_time") is not None:
         lines.append(
             f"cycle time: {t['cycle_time']:.2f} s  throughput: {t.get('throughput_per_hour', 0):.1f} parts/h"
         )
-    v = res.verification.to_dict() if hasattr(res.verification, "to_dict") else {}
+    for st in t.get("stations", []):
+        alone = st.get("cycle_time_alone")
+        lines.append(
+            f"  robot {st['robot']} ({st['scene']}): {', '.join(st['machines'])}"
+            + (f", {alone:.2f} s alone" if alone is not None else "")
+        )
     lines.append(
         "logic: "
         + (
             "verified (no deadlocks, live, bounded, returns to μ0)"
-            if res.verification.ok
-            else "NOT verified: " + "; ".join(v.get("deadlocks", [])[:3] or v.get("problems", []))
+            if v.get("ok")
+            else "NOT verified: " + "; ".join(v.get("deadlocks", [])[:3] or v.get("messages", []))
         )
     )
-    for f in res.plan.failures:
-        lines.append(f"failure: {f.what} at {f.where}: {f.reason}")
-    for n in res.plan.notes:
-        lines.append(f"note: {n}")
-    for w in res.plan.warnings:
-        lines.append(f"warning: {w}")
+    for f in d["failures"]:
+        lines.append(f"failure: {f['what']} at {f['where']}: {f['reason']}")
+    lines += [f"note: {n}" for n in d["notes"]]
+    lines += [f"warning: {w}" for w in d["warnings"]]
     return lines
 
 

@@ -1,0 +1,521 @@
+"""Several robots linked by transfer positions: the whole cell's Petri net, its
+verification and its cycle time (issue 8 §1–§4 for cells with ``robots:``).
+
+**Net.** Each station (:mod:`robocell.cell.stations`) has its timed net
+(:func:`robocell.cell.logic.cell_net`). The cell's net is their union, with the robot
+and gripper places and every transition prefixed by the robot id (``R1.robot_0``,
+``R1.G1_free``, ``R1.unload_TO1``); machines keep their ids (a machine belongs to one
+robot). A transfer position T between stations k and k+1 is a store in both station
+nets — an output store that always has room for station k, an input store that always
+has a part for station k+1. In the cell's net it becomes a bounded buffer of two places
+(§11 modularity: one module per element): ``T_free`` (capacity − parts) and ``T_holds``
+(parts). Station k's put moves a token T_free → T_holds, station k+1's take T_holds →
+T_free. In μ0 every transfer position holds one part — the production steady state, as
+every machine holds one (``initial="full"`` of the one-robot net).
+
+**Time.** Without the implicit gripper places the net is again a timed event graph, so
+the cycle time is its maximum cycle mean (max-plus), cross-checked against the
+earliest-firing simulation. Its circuits are the stations' own circuits and, for each
+transfer position, put → T_holds → take → T_free → put. So the line's cycle time is the
+largest of the stations' own cycle times and the transfers' (d_put + d_take)/capacity:
+the transfer position decouples the robots and the slowest station sets the pace
+(:attr:`LinkedTiming.bottleneck` names it).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+from robocell.cell.description import Cell, LoadedCell
+from robocell.cell.logic import CellNet, PlaceMeaning, Verification, cell_net, item_words, verify
+from robocell.cell.run import CellResult, Progress, plan_one_robot, result_dict
+from robocell.cell.scenes import Operation, ServiceCycle
+from robocell.cell.stations import Station, split_stations
+from robocell.cell.timing import (
+    ROBOT,
+    MachineTime,
+    RobotTime,
+    Segment,
+    _circuits,
+    gantt_segments,
+    machine_times,
+    robot_time,
+)
+from robocell.errors import InputError, LimitError
+from robocell.petri import Firing, Net
+
+
+@dataclass
+class LinkedNet:
+    """The net of a several-robot cell: ``cell_net`` over the whole cell (what
+    :func:`~robocell.cell.logic.verify` checks; its ``step_of`` gives each robot step's
+    index in its station's cycle and ``station_of`` the robot id of every transition),
+    and each station's own net, cycle and prefix."""
+
+    cell_net: CellNet
+    stations: list[Station]
+    station_nets: list[CellNet]
+    cycles: list[ServiceCycle]
+    station_of: dict[str, str]
+    transfers: list[str]
+
+    def station_trace(self, k: int, trace: Sequence[Firing]) -> list[Firing]:
+        """The firings of station ``k``'s transitions, renamed to its own net's ids."""
+        pre = f"{self.stations[k].robot_id}."
+        return [
+            Firing(f.transition[len(pre) :], f.start, f.end) for f in trace if f.transition.startswith(pre)
+        ]
+
+
+def _robot_words(rid: str, text: str) -> str:
+    """A station's sentence about "the robot" → about robot ``rid``."""
+    return text.replace("the robot", f"robot {rid}").replace("robot at", f"robot {rid} at", 1)
+
+
+def _station_meaning(rid: str, m: PlaceMeaning) -> PlaceMeaning:
+    """A station's robot or gripper place, renamed into the whole cell (module ``R1`` for
+    the robot, ``R1.G1`` for its gripper G1)."""
+    if m.kind == "robot":
+        return PlaceMeaning(
+            rid, m.kind, m.state, _robot_words(rid, m.description), _robot_words(rid, m.phrase)
+        )
+    g = re.compile(rf"\b{re.escape(m.module)}\b")
+    return PlaceMeaning(
+        f"{rid}.{m.module}",
+        m.kind,
+        m.state,
+        g.sub(f"{rid}.{m.module}", m.description),
+        g.sub(f"{rid}.{m.module}", m.phrase),
+    )
+
+
+def linked_net(cell: Cell, stations: Sequence[Station], cycles: Sequence[ServiceCycle]) -> LinkedNet:
+    """Join the stations' timed nets at their transfer positions (see the module docstring).
+    ``cycles[k]`` is station k's service cycle with its step durations (s)."""
+    if len(stations) != len(cycles) or len(stations) < 2:
+        raise InputError("linked_net needs one service cycle per station and at least two stations")
+    eq = {e.id: e for e in cell.equipment}
+    transfers = [s.puts_into for s in stations[:-1] if s.puts_into is not None]
+    places: list[dict[str, Any]] = []
+    meanings: dict[str, PlaceMeaning] = {}
+    for t in transfers:
+        upstream = [m for m in cell.route if m in next(s for s in stations if s.puts_into == t).cell.route]
+        what = item_words(upstream[-1])
+        cap = eq[t].capacity
+        for pid, tokens, state, desc, phrase in (
+            (f"{t}_free", cap - 1, "free", f"transfer position {t} has room", f"{t} is free"),
+            (f"{t}_holds", 1, "holds", f"transfer position {t} holds {what}", f"{t} holds {what}"),
+        ):
+            places.append({"id": pid, "tokens": tokens, "name": pid.replace("_", " "), "description": desc})
+            meanings[pid] = PlaceMeaning(t, "storage", state, desc, phrase)
+    transitions: list[dict[str, Any]] = []
+    step_of: dict[str, int] = {}
+    station_of: dict[str, str] = {}
+    machining: dict[str, str] = {}
+    implicit: list[str] = []
+    nets = []
+    for st, cycle in zip(stations, cycles, strict=True):
+        cn = cell_net(st.cell, cycle, detail="timed")
+        nets.append(cn)
+        rid = st.robot_id
+        rename: dict[str, str] = {}
+        for p in cn.net.to_dict()["places"]:
+            pid, m = p["id"], cn.places[p["id"]]
+            if m.kind == "store" and m.module in transfers:
+                continue  # replaced by the transfer buffer
+            if m.kind in ("robot", "gripper"):
+                new = f"{rid}.{pid}"
+                m = _station_meaning(rid, m)
+                p = {**p, "id": new, "description": m.description}
+                if pid in cn.implicit:
+                    implicit.append(new)
+            else:
+                new = pid
+            rename[pid] = new
+            if new not in meanings:
+                places.append(p)
+                meanings[new] = m
+        for t in cn.net.to_dict()["transitions"]:
+            orig, tid = t["id"], f"{rid}.{t['id']}"
+            transitions.append(
+                {
+                    **t,
+                    "id": tid,
+                    "name": f"{rid} {t.get('name') or orig}",
+                    "description": f"{_robot_words(rid, t.get('description') or orig)} ({rid})",
+                    "inputs": _transfer_arcs(cn, t["inputs"], rename, inputs=True),
+                    "outputs": _transfer_arcs(cn, t["outputs"], rename, inputs=False),
+                }
+            )
+            station_of[tid] = rid
+            if orig in cn.step_of:
+                step_of[tid] = cn.step_of[orig]
+            elif orig in cn.machining:
+                machining[tid] = cn.machining[orig]
+    scene = "; ".join(f"{st.robot_id}: {c.scene}" for st, c in zip(stations, cycles, strict=True))
+    net = Net.from_dict(
+        {
+            "name": f"{cell.name}: {scene}",
+            "description": "generated from the cell description: stations joined at their transfer positions",
+            "places": places,
+            "transitions": transitions,
+        },
+        f"<cell net {cell.name}>",
+    )
+    whole = CellNet(cell, ServiceCycle(scene), "timed", net, meanings, step_of, machining, implicit)
+    return LinkedNet(whole, list(stations), nets, list(cycles), station_of, transfers)
+
+
+def _transfer_arcs(
+    cn: CellNet, arcs: dict[str, int], rename: dict[str, str], *, inputs: bool
+) -> dict[str, int]:
+    """A station transition's arcs with its transfer store places replaced by the buffer:
+    a put (the ``T_room`` self-loop) takes ``T_free`` and gives ``T_holds``; a take (the
+    ``T_blank`` self-loop) takes ``T_holds`` and gives ``T_free``."""
+    out: dict[str, int] = {}
+    for p, w in arcs.items():
+        if p in rename:
+            q = rename[p]
+        else:
+            t = cn.places[p].module
+            putting = p.endswith("_room")
+            q = f"{t}_free" if putting == inputs else f"{t}_holds"
+        out[q] = out.get(q, 0) + w
+    return out
+
+
+# ---- timing ----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class LinkedTiming:
+    """The timed cycle of a several-robot cell: ``cycle_time`` (s) by ``method``
+    ("max-plus" on the joined event graph, else "simulation"), the simulated value,
+    throughput, each robot's and machine's time per cycle, each station's own cycle time
+    (as if its transfer positions were always ready), ``circuits`` (the stations' own
+    circuit values and each transfer's), the ``bottleneck`` and the Gantt rows of every
+    robot, machine and transfer position."""
+
+    cycle_time: float
+    method: str
+    cycle_time_simulated: float | None
+    parts_per_cycle: int
+    throughput_per_hour: float
+    robots: dict[str, RobotTime]
+    machines: dict[str, MachineTime]
+    station_cycle_times: dict[str, float]
+    circuits: dict[str, float]
+    bottleneck: str | None
+    cycles_shown: int
+    gantt_window: tuple[float, float]
+    gantt: list[Segment]
+    warnings: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict[str, Any]:
+        util = {f"robot {r}": t.utilization for r, t in self.robots.items()}
+        idle = {f"robot {r}": t.waiting for r, t in self.robots.items()}
+        util.update({m: t.utilization for m, t in self.machines.items()})
+        idle.update({m: t.idle for m, t in self.machines.items()})
+        return {
+            "cycle_time": self.cycle_time,
+            "method": self.method,
+            "cycle_time_simulated": self.cycle_time_simulated,
+            "parts_per_cycle": self.parts_per_cycle,
+            "throughput_per_hour": self.throughput_per_hour,
+            "robots": {r: t.to_dict() for r, t in self.robots.items()},
+            "machines": {m: t.to_dict() for m, t in self.machines.items()},
+            "station_cycle_times": dict(self.station_cycle_times),
+            "utilization": util,
+            "idle": idle,
+            "circuits": dict(self.circuits),
+            "bottleneck": self.bottleneck,
+            "cycles_shown": self.cycles_shown,
+            "gantt_window": list(self.gantt_window),
+            "gantt": [s.to_dict() for s in self.gantt],
+            "warnings": list(self.warnings),
+        }
+
+
+def time_linked(
+    ln: LinkedNet, *, cycles_shown: int | None = None, max_firings: int = 400_000
+) -> LinkedTiming:
+    """Cycle time (max-plus, cross-checked by simulation), throughput, utilization and the
+    Gantt rows of a several-robot cell. Raises :class:`~robocell.errors.LimitError` when
+    the joined net has no periodic regime (it deadlocks: :func:`verify` says where)."""
+    cn, cell = ln.cell_net, ln.cell_net.cell
+    n_show = int(cycles_shown if cycles_shown is not None else cell.cycles_shown)
+    run = cn.net.simulate_timed(None, max_firings, True)
+    if run.deadlocked or run.periodic is None:
+        raise LimitError(
+            "the cell has no periodic regime: "
+            + ("its net deadlocks" if run.deadlocked else f"none within {max_firings} firings")
+        )
+    per = run.periodic
+    first = ln.stations[0].robot_id
+    step0 = f"{first}.{ln.station_nets[0].transitions_of_step(0)[0]}"
+    t_sim = per.period / max(1, per.firings.get(step0, 1))
+    eg = cn.event_graph()
+    warnings: list[str] = []
+    if eg.is_marked_graph:
+        t_cycle, method = eg.cycle_time(max_firings).cycle_time, "max-plus"
+        if abs(t_cycle - t_sim) > 1e-9 * max(1.0, t_cycle):
+            warnings.append(f"max-plus cycle time {t_cycle:.6g} s differs from the simulated {t_sim:.6g} s")
+    else:
+        t_cycle, method = t_sim, "simulation"
+    need = math.ceil((n_show + 1) * t_sim / per.period) + 2
+    trace = cn.net.simulate_timed(per.start + per.period * need, max_firings, False).trace
+    starts = [f.start for f in trace if f.transition == step0 and f.start >= per.start - 1e-12]
+    if len(starts) < n_show + 1:
+        raise LimitError("the simulation did not reach the cycles to show; raise max_firings")
+    t0, t1 = starts[0], starts[n_show]
+    robots: dict[str, RobotTime] = {}
+    machines: dict[str, MachineTime] = {}
+    own: dict[str, float] = {}
+    circuits: dict[str, float] = {}
+    gantt: list[Segment] = []
+    for k, (st, scn, cyc) in enumerate(zip(ln.stations, ln.station_nets, ln.cycles, strict=True)):
+        rid = st.robot_id
+        robots[rid] = robot_time(cyc, t_cycle)
+        machines.update(machine_times(st.cell, cyc, t_cycle))
+        sc = _circuits(st.cell, cyc, scn)
+        own[rid] = max(sc.values())
+        circuits.update({(f"robot {rid}" if key == ROBOT else key): v for key, v in sc.items()})
+        segs = gantt_segments(st.cell, cyc, scn, ln.station_trace(k, trace), t0, t1)
+        gantt += [replace(s, resource=f"robot {rid}") if s.resource == ROBOT else s for s in segs]
+    for t in ln.transfers:
+        circuits[t] = _transfer_circuit(ln, t)
+        gantt += _transfer_segments(ln, t, trace, t0, t1)
+    best = max(circuits, key=lambda key: circuits[key])
+    bottleneck = best if abs(circuits[best] - t_cycle) <= 1e-9 * max(1.0, t_cycle) else None
+    last = ln.stations[-1]
+    parts = sum(1 for s in ln.cycles[-1].operations if s.action == "put" and s.equipment == last.cell.output)
+    return LinkedTiming(
+        t_cycle,
+        method,
+        t_sim,
+        parts,
+        3600.0 * parts / t_cycle,
+        robots,
+        machines,
+        own,
+        circuits,
+        bottleneck,
+        n_show,
+        (t0, t1),
+        gantt,
+        warnings,
+    )
+
+
+def _transfer_ops(ln: LinkedNet, t: str) -> list[tuple[str, Operation, str]]:
+    """(transition id, operation, "put"/"take") of every robot step at transfer ``t``."""
+    out = []
+    for k, (st, cyc) in enumerate(zip(ln.stations, ln.cycles, strict=True)):
+        for tid, i in ln.station_nets[k].step_of.items():
+            s = cyc.steps[i]
+            if isinstance(s, Operation) and s.equipment == t:
+                out.append((f"{st.robot_id}.{tid}", s, "put" if s.action in ("put", "load") else "take"))
+    return out
+
+
+def _transfer_circuit(ln: LinkedNet, t: str) -> float:
+    cap = next(e.capacity for e in ln.cell_net.cell.equipment if e.id == t)
+    return sum(float(op.duration) for _, op, _ in _transfer_ops(ln, t)) / cap
+
+
+def _transfer_segments(ln: LinkedNet, t: str, trace: Sequence[Firing], t0: float, t1: float) -> list[Segment]:
+    """The transfer position's row: holding parts (a put delivers at its end, a take grips
+    at its start; μ0 holds one part) or free, over the window [t0, t1]."""
+    kinds = {tid: kind for tid, _, kind in _transfer_ops(ln, t)}
+    # at equal times the put's delivery comes before the take that waited for it
+    changes = sorted(
+        (
+            (f.end, +1) if kinds[f.transition] == "put" else (f.start, -1)
+            for f in trace
+            if f.transition in kinds
+        ),
+        key=lambda c: (c[0], -c[1]),
+    )
+    out: list[Segment] = []
+    held, since = 1, 0.0
+    for when, delta in [*changes, (math.inf, 0)]:
+        a, b = max(since, t0), min(when, t1)
+        if b > a + 1e-12:
+            kind, label = (
+                ("holding", f"holds {held} part(s)") if held > 0 else ("idle", "free, waiting for a part")
+            )
+            if out and out[-1].kind == kind:
+                out[-1] = replace(out[-1], end=b - t0)
+            else:
+                out.append(Segment(t, kind, a - t0, b - t0, label))
+        held, since = held + delta, when
+    return out
+
+
+def verify_linked(ln: LinkedNet, max_states: int = 1_000_000) -> Verification:
+    """Deadlock-freedom, liveness, boundedness and the return to μ0 of the joined net,
+    with deadlocks in the cell's words (:class:`~robocell.cell.logic.Verification`)."""
+    return verify(ln.cell_net.cell, ln.cell_net.cycle, net=ln.cell_net, max_states=max_states)
+
+
+# ---- the pipeline ----------------------------------------------------------------------
+
+
+@dataclass
+class LinkedResult:
+    """A planned, verified and timed several-robot cell.
+
+    ``results[k]`` is station k planned by the one-robot pipeline (its scene chosen, its
+    moves, and its own verification and timing with its transfer positions as
+    always-ready stores); ``net``, ``verification`` and ``timing`` are those of the whole
+    cell (``timing`` is None, with ``timing_error`` saying why, when the net has no
+    periodic regime)."""
+
+    loaded: LoadedCell
+    stations: list[Station]
+    results: list[CellResult]
+    net: LinkedNet
+    verification: Verification
+    timing: LinkedTiming | None
+    timing_error: str | None = None
+    phases_ms: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def scene(self) -> str:
+        return "; ".join(
+            f"{st.robot_id}: {r.scene}" for st, r in zip(self.stations, self.results, strict=True)
+        )
+
+    @property
+    def ok(self) -> bool:
+        """Every station planned without failures, the whole net verified, a cycle time found."""
+        return (
+            all(not r.plan.failures for r in self.results)
+            and bool(self.verification.ok)
+            and self.timing is not None
+        )
+
+    def to_dict(self) -> dict[str, Any]:
+        return linked_result_dict(self)
+
+
+def plan_linked(lc: LoadedCell, scene: str | None = None, progress: Progress | None = None) -> LinkedResult:
+    """Plan every station of a several-robot cell (``scene`` overrides every robot's),
+    join their nets at the transfer positions, verify and time the whole cell."""
+    say = progress or (lambda _m: None)
+    t0 = time.perf_counter()
+    stations = split_stations(lc)
+    results = []
+    for st in stations:
+        say(f"robot {st.robot_id}: {', '.join(st.cell.route)}")
+        results.append(plan_one_robot(st.loaded, scene, say))
+    t1 = time.perf_counter()
+    say("joining the stations at their transfer positions; verifying and timing the whole cell")
+    ln = linked_net(lc.cell, stations, [r.cycle for r in results])
+    ver = verify_linked(ln)
+    timing, why = None, None
+    if ver.ok:
+        try:
+            timing = time_linked(ln)
+        except LimitError as err:
+            why = str(err)
+    else:
+        why = "the cell's net does not verify: " + "; ".join(ver.messages[:2])
+    phases = {"stations": (t1 - t0) * 1e3, "verify_and_time": (time.perf_counter() - t1) * 1e3}
+    for st, r in zip(stations, results, strict=True):
+        phases.update({f"{st.robot_id}.{k}": v for k, v in r.phases_ms.items() if "." not in k})
+    return LinkedResult(lc, stations, results, ln, ver, timing, why, phases)
+
+
+def linked_result_dict(r: LinkedResult) -> dict[str, Any]:
+    """``result.json`` of a several-robot cell: the one-robot keys for the whole cell
+    (``cell``, ``layout``, ``moves`` with a ``robot`` field, ``fitness``, ``petri``,
+    ``timing``, ``warnings``, ``notes``, ``failures``, ``phases_ms``) and ``stations``,
+    each station's own one-robot result with ``robot``, ``takes_from``, ``puts_into``."""
+    c = r.loaded.cell
+    per = [result_dict(x) for x in r.results]
+    robots = [
+        {"id": st.robot_id, "model": x.plan.robot.name, "scene": x.scene}
+        for st, x in zip(r.stations, r.results, strict=True)
+    ]
+    equipment: dict[str, Any] = {}
+    for d in per:
+        for e in d["layout"]["equipment"]:
+            equipment.setdefault(e["id"], e)
+    layout_robots = [
+        {"id": st.robot_id, **d["layout"]["robot"]} for st, d in zip(r.stations, per, strict=True)
+    ]
+    moves = [{**m, "robot": st.robot_id} for st, d in zip(r.stations, per, strict=True) for m in d["moves"]]
+
+    def tagged(key: str) -> list[Any]:
+        out = []
+        for st, d in zip(r.stations, per, strict=True):
+            for x in d[key]:
+                if isinstance(x, dict):
+                    out.append({**x, "what": f"robot {st.robot_id}: {x.get('what', '')}"})
+                else:
+                    out.append(f"robot {st.robot_id}: {x}")
+        return out
+
+    fit = [d["fitness"] for d in per]
+    timing: dict[str, Any] = r.timing.to_dict() if r.timing is not None else {"error": r.timing_error}
+    timing["stations"] = [
+        {
+            "robot": st.robot_id,
+            "scene": x.scene,
+            "machines": list(st.cell.route),
+            "takes_from": st.takes_from or c.input,
+            "puts_into": st.puts_into or c.output,
+            "cycle_time_alone": x.timing.cycle_time if x.timing is not None else None,
+        }
+        for st, x in zip(r.stations, r.results, strict=True)
+    ]
+    return {
+        "cell": {
+            "name": c.name,
+            "description": c.description,
+            "file": r.loaded.file,
+            "scene": r.scene,
+            "criterion": c.criterion,
+            "robot": " · ".join(f"{x['id']}: {x['model']}" for x in robots),
+            "robots": robots,
+            "transfers": list(r.net.transfers),
+        },
+        "layout": {"equipment": list(equipment.values()), "robots": layout_robots, "robot": layout_robots[0]},
+        "moves": moves,
+        "fitness": {
+            "ok": all(f["ok"] for f in fit),
+            "messages": [
+                f"robot {st.robot_id}: {m}"
+                for st, f in zip(r.stations, fit, strict=True)
+                for m in f["messages"]
+            ],
+        },
+        "petri": r.verification.to_dict(),
+        "timing": timing,
+        "warnings": tagged("warnings") + (r.timing.warnings if r.timing else []),
+        "notes": tagged("notes"),
+        "failures": tagged("failures"),
+        "phases_ms": r.phases_ms,
+        "stations": [
+            {"robot": st.robot_id, "takes_from": st.takes_from, "puts_into": st.puts_into, **d}
+            for st, d in zip(r.stations, per, strict=True)
+        ],
+    }
+
+
+__all__ = [
+    "LinkedNet",
+    "LinkedResult",
+    "LinkedTiming",
+    "linked_net",
+    "linked_result_dict",
+    "plan_linked",
+    "time_linked",
+    "verify_linked",
+]
