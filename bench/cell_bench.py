@@ -22,6 +22,7 @@ CELLS = {
     "two-machine demo": "two_machine_cell.yaml",
     "lathe": "lathe_cell.yaml",
     "group (5 machines)": "group_cell.yaml",
+    "two robots + transfer": "two_robot_cell.yaml",
 }
 
 
