@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from robocell.cell.branches import BranchVariant, best_branch, best_key, compare_branches, rest_to_rest_time
 from robocell.cell.description import ZONE_GROUPS, Direction, Equipment, Gripper, LoadedCell
 from robocell.cell.geometry import StationPoints, direction, frame_pose, length_scale, station_points
 from robocell.cell.scenes import Move, Operation, ServiceCycle
@@ -99,6 +100,8 @@ class CellPlan:
     phases_ms: dict[str, float]
     #: How each station's entry side was chosen (side grippers, §12.2 variants).
     notes: list[str] = field(default_factory=list)
+    #: The closed-form IK branches compared around the cycle (robocell.cell.branches).
+    branches: list[BranchVariant] = field(default_factory=list)
 
 
 # ---- the robot placed in the cell ----------------------------------------------------
@@ -193,11 +196,33 @@ def entry_candidates(eq: Equipment, gripper: Gripper) -> list[Direction]:
     return ["+X"]
 
 
+def entry_cost(criterion: str, path: Array, limits: tuple[Array, Array] | None) -> tuple[float, str]:
+    """The cost of reaching a station along the joint ``path`` (rows: previous point,
+    approach point, part point) by the cell's criterion, and its words: the
+    rest-to-rest time estimate (``duration``, and ``path_length``/``peak_force``, which
+    need planned motions), the joint travel or the number of moving joints."""
+    dq = np.diff(path, axis=0)
+    travel = np.abs(dq).sum(axis=0)
+    if criterion == "joint_travel" or limits is None:
+        return float(travel.sum()), f"joint travel {travel.sum():.2f}"
+    if criterion == "moving_joints":
+        n = float((travel > 1e-3).sum())
+        return n + 1e-6 * float(travel.sum()), f"{n:.0f} moving joints"
+    t = sum(rest_to_rest_time(d, *limits) for d in dq)
+    return t, f"≈ {t:.2f} s from the previous point"
+
+
 def _solve_station(
-    robot: Robot, eq: Equipment, grip: Gripper, lc: LoadedCell, q_ref: Array, branch: int | None
+    robot: Robot,
+    eq: Equipment,
+    grip: Gripper,
+    lc: LoadedCell,
+    q_ref: Array,
+    branch: int | None,
+    limits: tuple[Array, Array] | None = None,
 ) -> tuple[StationPoints, PointSolution, PointSolution, list[str]] | None:
-    """The entry side whose approach and part points are both reachable with the least
-    joint motion from ``q_ref``; the notes say which sides were compared."""
+    """The entry side whose approach and part points are both reachable at the least
+    cost (:func:`entry_cost`) from ``q_ref``; the notes say which sides were compared."""
     best = None
     notes = []
     for entry in entry_candidates(eq, grip):
@@ -208,11 +233,11 @@ def _solve_station(
             continue
         a = solve_point(robot, "approach", eq.id, st.approach, q_ref, branch)
         p = solve_point(robot, "part", eq.id, st.part, a.q if a.ok else q_ref, branch)
-        cost = float(np.abs(a.q - q_ref).sum()) if a.ok and p.ok else float("inf")
-        notes.append(
-            f"entry {entry}: "
-            + (f"joint motion {cost:.2f} rad from the previous point" if a.ok and p.ok else "not reachable")
-        )
+        if a.ok and p.ok:
+            cost, words = entry_cost(lc.cell.criterion, np.array([q_ref, a.q, p.q]), limits)
+        else:
+            cost, words = float("inf"), "not reachable"
+        notes.append(f"entry {entry}: {words}")
         if best is None or cost < best[0]:
             best = (cost, st, a, p)
     if best is None:
@@ -227,19 +252,24 @@ def solve_stations(
     q0: Array,
     failures: list[Failure],
     notes: list[str] | None = None,
+    branch: int | None = None,
+    limits: tuple[Array, Array] | None = None,
 ) -> tuple[dict[str, StationPoints], dict[tuple[str, str], PointSolution]]:
-    """IK of every part and approach point, in cycle order, each seeded by the last; for a
-    side gripper the entry side is chosen among those the loading zone allows."""
+    """IK of every part and approach point, in cycle order, each seeded by the last, on
+    ``branch`` (default: the branch of ``q0``); for a side gripper the entry side is
+    chosen among those the loading zone allows, by the cell's criterion applied to the
+    motion from the previous point (``limits`` = (vmax, amax) for the time estimate)."""
     stations: dict[str, StationPoints] = {}
     sols: dict[tuple[str, str], PointSolution] = {}
     q_ref = q0
-    branch = preferred_branch(robot, q0)
+    if branch is None:
+        branch = preferred_branch(robot, q0)
     for op in cycle.operations:
         eq = lc.equipment(op.equipment)
         if eq.id in stations:
             continue
         grip = next(g for g in lc.cell.grippers if g.id == op.gripper)
-        found = _solve_station(robot, eq, grip, lc, q_ref, branch)
+        found = _solve_station(robot, eq, grip, lc, q_ref, branch, limits)
         if found is None:
             failures.append(
                 Failure(
@@ -543,7 +573,25 @@ def plan_cycle(lc: LoadedCell, cycle: ServiceCycle) -> CellPlan:
     vmax, amax, tau_max, warnings = drive_limits(lc, robot)
     failures: list[Failure] = []
     notes: list[str] = []
-    stations, sols = solve_stations(lc, robot, cycle, posture(lc, robot), failures, notes)
+    q0 = posture(lc, robot)
+    preferred = preferred_branch(robot, q0)
+    stations, sols = solve_stations(lc, robot, cycle, q0, failures, notes, preferred, (vmax, amax))
+    branches = compare_branches(robot, cycle, stations, q0, vmax, amax, preferred)
+    best = best_branch(branches, lc.cell.criterion)
+    chosen = preferred
+    if lc.cell.the_robot.branch == "best" and best is not None and best.branch != preferred:
+        failures, notes, chosen = [], [], best.branch
+        stations, sols = solve_stations(lc, robot, cycle, q0, failures, notes, chosen, (vmax, amax))
+    for b in branches:
+        b.chosen = b.branch == chosen
+    if best is not None and best.branch != chosen:
+        used = next((b for b in branches if b.chosen and b.reachable), None)
+        if used is not None:
+            key = best_key(lc.cell.criterion)
+            notes.append(
+                f"IK branches: {best.label} is better by {key} ({best.metrics[key]:.2f} vs "
+                f"{used.metrics[key]:.2f} for the posture's {used.label}); set robot.branch: best to use it"
+            )
     phases["ik"] = (time.perf_counter() - t0) * 1e3
     t1 = time.perf_counter()
     moves = [
@@ -555,7 +603,9 @@ def plan_cycle(lc: LoadedCell, cycle: ServiceCycle) -> CellPlan:
     for pm in moves:
         for v in pm.violations:
             failures.append(Failure("move", f"move {pm.index} {pm.move.label}", v))
-    return CellPlan(robot, cycle, moves, stations, failures, warnings, vmax, amax, tau_max, phases, notes)
+    return CellPlan(
+        robot, cycle, moves, stations, failures, warnings, vmax, amax, tau_max, phases, notes, branches
+    )
 
 
 def step_durations(lc: LoadedCell, plan: CellPlan) -> dict[int, float]:

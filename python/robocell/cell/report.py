@@ -578,10 +578,43 @@ def _forces(r: Mapping[str, Any]) -> str:
     return "\n".join(out) if out else _na("the moves have no drive forces")
 
 
+def _branches(r: Mapping[str, Any]) -> str:
+    """The IK branches compared around the whole cycle (robocell.cell.branches)."""
+    bs = [_dict(b) for b in _list(r.get("branches"))]
+    if not bs:
+        return ""
+    rows, cls = [], []
+    for b in bs:
+        chosen = bool(b.get("chosen"))
+        rows.append(
+            [
+                ("★ " if chosen else "")
+                + _e(b.get("label", "?"))
+                + (" (posture)" if b.get("preferred") else ""),
+                _num(b.get("duration_estimate"), 2),
+                _num(b.get("joint_travel"), 1, 180.0 / math.pi),
+                _int_or_num(b.get("moving_joints", "—")),
+                '<span class="ok">yes</span>' if b.get("reachable") else _e(b.get("reason") or "no"),
+            ]
+        )
+        cls.append("best" if chosen else ("" if b.get("reachable") else "bad"))
+    return (
+        "<h3>IK branches around the cycle</h3><p>One closed-form branch is kept for the whole "
+        "cycle; each is measured by the moves' rest-to-rest time estimate (not the planned "
+        "splines, which are faster), joint travel and moving joints. ★ = used.</p>"
+        + _table(
+            ["branch", "moves ≈ [s]", "joint travel [deg]", "moving joints", "every point reachable"],
+            rows,
+            cls,
+            numeric=[False, True, True, True, False],
+        )
+    )
+
+
 def _variants(r: Mapping[str, Any]) -> str:
     moves = [_dict(m) for m in _list(r.get("moves"))]
     crit = _dict(r.get("cell")).get("criterion")
-    out = []
+    out = [_branches(r)] if r.get("branches") else []
     for m in moves:
         vs = [_dict(v) for v in _list(m.get("variants"))]
         if not vs:

@@ -246,6 +246,7 @@ def result_dict(r: CellResult) -> dict[str, Any]:
             **(r.timing.to_dict() if r.timing is not None else {}),
             "scenes": [s.to_dict() for s in r.scenes],
         },
+        "branches": [b.to_dict() for b in plan.branches],
         "warnings": plan.warnings,
         "notes": plan.notes,
         "failures": [f.to_dict() for f in plan.failures],

@@ -1,0 +1,124 @@
+"""IK branches as variants of the whole cycle and entry sides by the cell's criterion
+(issue 8 §2 variants; robocell.cell.branches)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from robocell.cell import parse_cell, plan_cell
+from robocell.cell.branches import rest_to_rest_time, solve_on_branch
+from robocell.cell.report import render_html
+
+CELLS = Path(__file__).resolve().parents[1] / "examples/cells"
+DEMO = CELLS / "two_machine_cell.yaml"
+
+
+def _bang_bang_time(d: float, v: float, a: float) -> float:
+    """Least rest-to-rest time of one joint, derived the other way round from the closed
+    form under test: the farthest a joint can go from rest to rest in time T is a·T²/4
+    (accelerate half the time, brake the other half) while T ≤ 2v/a, else v·(T − v/a);
+    the least time is the T where that reaches d (bisection)."""
+
+    def reach(T: float) -> float:
+        return a * T * T / 4 if T <= 2 * v / a else v * (T - v / a)
+
+    lo, hi = 0.0, 1.0
+    while reach(hi) < d:
+        hi *= 2
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if reach(mid) < d else (lo, mid)
+    return hi
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    st.floats(0.01, 3.0),
+    st.floats(0.2, 3.0),
+    st.floats(0.5, 10.0),
+)
+def test_rest_to_rest_time_matches_a_numerical_bang_bang(d, v, a):
+    t = rest_to_rest_time(np.array([d]), np.array([v]), np.array([a]))
+    assert t == pytest.approx(_bang_bang_time(d, v, a), rel=1e-9)
+
+
+def test_rest_to_rest_time_is_the_slowest_joint():
+    v, a = np.array([1.0, 2.0]), np.array([4.0, 4.0])
+    # joint 0: 0.1 rad < v²/a = 0.25 → triangle 2√(0.1/4); joint 1: 2 rad ≥ 1 → 2/2 + 2/4
+    assert rest_to_rest_time(np.array([0.1, 2.0]), v, a) == pytest.approx(1.5)
+    assert rest_to_rest_time(np.array([0.1, 0.0]), v, a) == pytest.approx(2 * np.sqrt(0.025))
+
+
+@pytest.fixture(scope="module")
+def demo():
+    return plan_cell(DEMO)
+
+
+def test_every_reachable_branch_is_one_branch_around_the_cycle(demo):
+    robot = demo.plan.robot
+    branches = demo.plan.branches
+    assert len(branches) == 8  # UR-type closed form: shoulder × elbow × wrist
+    reachable = [b for b in branches if b.reachable]
+    assert reachable and any(not b.reachable and b.reason for b in branches)
+    points = [
+        (eq, kind, getattr(st_, kind))
+        for eq, st_ in demo.plan.stations.items()
+        for kind in ("approach", "part")
+    ]
+    for b in reachable:
+        q, why = solve_on_branch(robot, points, b.branch, np.zeros(robot.n))
+        assert why is None
+        for (eq, kind, pose), qq in zip(points, (q[(e, k)] for e, k, _ in points), strict=True):
+            assert np.linalg.norm(robot.fkine(qq)[:3, 3] - pose[:3, 3]) < 1e-5
+            on = robot.ikine_a(pose).branch(b.branch)
+            wrapped = np.angle(np.exp(1j * (qq - on)))  # equal up to 2π per revolute joint
+            assert np.allclose(wrapped, 0, atol=1e-6), (eq, kind, b.branch)
+
+
+def test_posture_branch_is_kept_by_default_and_the_better_one_is_named(demo):
+    chosen = [b for b in demo.plan.branches if b.chosen]
+    assert len(chosen) == 1 and chosen[0].preferred
+    best = min((b for b in demo.plan.branches if b.reachable), key=lambda b: b.metrics["duration_estimate"])
+    if best.branch != chosen[0].branch:
+        assert any(n.startswith("IK branches:") and best.label in n for n in demo.plan.notes)
+
+
+def test_branch_best_uses_the_best_branch_and_shortens_the_moves(demo):
+    text = DEMO.read_text().replace(
+        "  default_acceleration: 8 ", "  branch: best\n  default_acceleration: 8 "
+    )
+    assert "branch: best" in text
+    res = plan_cell(parse_cell(text, "best.yaml", DEMO.parent))
+    assert res.ok
+    best = min((b for b in res.plan.branches if b.reachable), key=lambda b: b.metrics["duration_estimate"])
+    assert [b.branch for b in res.plan.branches if b.chosen] == [best.branch]
+    robot = res.plan.robot
+    for pm in res.plan.moves:
+        for p in pm.points:  # every planned point lies on the chosen branch
+            on = robot.ikine_a(p.pose).branch(best.branch)
+            assert on is not None and np.allclose(np.angle(np.exp(1j * (p.q - on))), 0, atol=1e-6)
+    moves = sum(pm.duration for pm in res.plan.moves)
+    before = sum(pm.duration for pm in demo.plan.moves)
+    assert moves < before  # the estimate's ranking holds for the planned splines here
+    assert res.timing.cycle_time <= demo.timing.cycle_time + 1e-9
+
+
+def test_entry_sides_are_compared_by_the_criterion():
+    lathe = (CELLS / "lathe_cell.yaml").read_text()
+    by_time = plan_cell(parse_cell(lathe, "lathe.yaml", CELLS))
+    notes = [n for n in by_time.plan.notes if n.startswith("L:")]
+    assert notes and "s from the previous point" in notes[0]
+    travel = lathe + "criterion: joint_travel\n"
+    by_travel = plan_cell(parse_cell(travel, "lathe.yaml", CELLS))
+    notes = [n for n in by_travel.plan.notes if n.startswith("L:")]
+    assert notes and "joint travel" in notes[0]
+
+
+def test_report_shows_the_branch_comparison(demo):
+    page = render_html(demo.to_dict())
+    assert "IK branches around the cycle" in page
+    assert page.count("(posture)") == 1
