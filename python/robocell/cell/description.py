@@ -25,7 +25,9 @@ from robocell import _native
 from robocell.errors import ModelError
 
 Direction = Literal["+X", "-X", "+Y", "-Y", "+Z", "-Z"]
-Kind = Literal["input_store", "output_store", "machine", "transfer_table", "storage", "conveyor"]
+Kind = Literal[
+    "input_store", "output_store", "machine", "transfer_table", "storage", "conveyor", "tool_stand"
+]
 Scene = Literal["one_gripper", "one_gripper_storage", "two_grippers", "auto"]
 Criterion = Literal["duration", "path_length", "joint_travel", "moving_joints", "peak_force"]
 
@@ -103,6 +105,25 @@ class Gripper(_Strict):
     mass: float = Field(1.0, ge=0)
     #: Centre of mass in the tool frame (length units).
     com: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    #: The part stages this gripper can hold: ``blank`` and/or machine ids (the part as it
+    #: leaves that machine). Default: every stage. With a ``tool_changer`` the robot
+    #: changes to a gripper that handles the next part it must grip.
+    handles: list[str] | None = None
+
+    def can_hold(self, item: str) -> bool:
+        """Whether this gripper holds the part at stage ``item`` ("blank" or a machine id)."""
+        return self.handles is None or item in self.handles
+
+
+class ToolChanger(_Strict):
+    """A gripper change (§9): the grippers wait on a tool stand and one at a time is on
+    the arm; the robot changes gripper at the stand, empty, whenever the next part it
+    must grip needs another one. The grippers share the cell's ``robot.tool`` frame."""
+
+    #: Equipment id of the stand (kind ``tool_stand``).
+    station: str
+    #: Time of one change (put the gripper down, couple the other), s.
+    change_time: float = Field(4.0, ge=0)
 
 
 class Part(_Strict):
@@ -188,6 +209,8 @@ class Cell(_Strict):
     route: list[str] = Field(min_length=1)
     input: str
     output: str
+    #: A gripper change at a tool stand (one gripper on the arm at a time).
+    tool_changer: ToolChanger | None = None
     #: Intermediate storage positions used by the ``one_gripper_storage`` scene.
     storage: list[str] = Field(default_factory=list)
     scene: Scene = "auto"
@@ -405,7 +428,52 @@ def check_references(lc: LoadedCell) -> None:
         raise lc.error("scene", "the two_grippers scene needs two grippers in `grippers`")
     if c.scene == "one_gripper_storage" and not c.storage:
         raise lc.error("scene", "the one_gripper_storage scene needs `storage` positions")
+    _check_grippers(lc, ids)
     _check_zone_groups(lc)
+
+
+def _check_grippers(lc: LoadedCell, ids: dict[str, int]) -> None:
+    """Gripper ids are unique, every part stage is held by some gripper (by the one on
+    the arm when there is no tool changer), the tool changer's stand exists."""
+    c = lc.cell
+    seen: set[str] = set()
+    for k, g in enumerate(c.grippers):
+        if g.id in seen:
+            raise lc.error(f"grippers[{k}].id", f"duplicate gripper id `{g.id}`")
+        seen.add(g.id)
+    stages = [c.incoming, *c.route]
+    words = {s: ("the blank" if s == "blank" else f"the part from {s}") for s in stages}
+    for k, g in enumerate(c.grippers):
+        for j, h in enumerate(g.handles or []):
+            if h not in stages:
+                raise lc.error(
+                    f"grippers[{k}].handles[{j}]",
+                    f"unknown part stage `{h}`; the stages are {', '.join(stages)} "
+                    "(blank, then each route machine)",
+                )
+    tc = c.tool_changer
+    if tc is None:
+        if any(g.handles is not None for g in c.grippers) and c.scene != "two_grippers":
+            g = c.grippers[0]
+            missing = [s for s in stages if not g.can_hold(s)]
+            if missing:
+                raise lc.error(
+                    "grippers[0].handles",
+                    f"gripper {g.id} does not hold {words[missing[0]]} and the cell has no `tool_changer`; "
+                    "add one, or let the gripper handle every stage",
+                )
+        return
+    if tc.station not in ids or c.equipment[ids[tc.station]].kind != "tool_stand":
+        raise lc.error("tool_changer.station", f"`{tc.station}` is not a tool_stand of the equipment list")
+    if c.scene == "two_grippers":
+        raise lc.error(
+            "tool_changer", "a tool changer works with the one-gripper scenes (one gripper on the arm)"
+        )
+    for s in stages:
+        if not any(g.can_hold(s) for g in c.grippers):
+            raise lc.error(
+                "grippers", f"no gripper handles {words[s]}; add its stage to some gripper's `handles`"
+            )
 
 
 def _check_zone_groups(lc: LoadedCell) -> None:

@@ -307,8 +307,40 @@ def _storage_initially_full(cycle: ServiceCycle, sid: str) -> bool:
     return False
 
 
+def _changer_module(b: _Builder, cell: Cell, cycle: ServiceCycle) -> list[str]:
+    """The tool changer's places ``G_mounted`` (one token: the gripper on the arm, in μ0
+    the one the cycle's last change couples); [] without a tool changer."""
+    if cell.tool_changer is None:
+        return []
+    changes = [op for op in cycle.operations if op.action == "change"]
+    grips = [op.gripper for op in cycle.operations]
+    first = changes[-1].gripper if changes else (grips[0] if grips else cell.grippers[0].id)
+    out = []
+    for g in cell.grippers:
+        out.append(
+            b.place(
+                f"{g.id}_mounted",
+                1 if g.id == first else 0,
+                PlaceMeaning(
+                    "tool changer",
+                    "changer",
+                    f"{g.id} on the arm",
+                    f"gripper {g.id} is on the arm (the others on the stand {cell.tool_changer.station})",
+                    f"{g.id} is on the arm",
+                ),
+                name=f"{g.id} on the arm",
+            )
+        )
+    return out
+
+
 def _op_words(op: Operation, held_before: dict[str, str | None], cell: Cell) -> tuple[str, str]:
     """(name, description) of an operation in the cell's words."""
+    if op.action == "change":
+        return (
+            f"change to {op.gripper}",
+            f"change gripper at {op.equipment}: put {op.replaces} down, couple {op.gripper}",
+        )
     n_g = len(cell.grippers)
     with_g = f" with {op.gripper}" if n_g > 1 else ""
     carried = item_words(held_before.get(op.gripper) or op.item)
@@ -402,6 +434,8 @@ def cell_net(
             name=f"{g.id} free",
         )
     implicit = [f"{g.id}_free" for g in cell.grippers]
+    changer = _changer_module(b, cell, cycle)
+    implicit += changer
 
     def gripper_hold(g: str, item: str) -> str:
         pid = f"{g}_holds_{item}"
@@ -521,6 +555,19 @@ def cell_net(
             if isinstance(steps[j], Move):
                 delay += steps[j].duration
         e = eq[op.equipment]
+        if changer:
+            # every gripping operation needs its gripper on the arm (a read arc); a change
+            # swaps which one is, with the one put down empty
+            old = op.replaces if op.action == "change" else op.gripper
+            _add(ins, f"{old}_mounted")
+            _add(outs, f"{op.gripper}_mounted")
+        if op.action == "change":
+            assert op.replaces is not None
+            _add(ins, f"{op.replaces}_free")
+            _add(outs, f"{op.replaces}_free")
+            tid = b.transition(f"change_{op.gripper}", name, desc, delay, ins, outs)
+            step_of[tid] = i
+            continue
         if op.action in ("take", "unload"):
             _add(ins, f"{op.gripper}_free")
             _add(outs, gripper_hold(op.gripper, op.item))
@@ -762,29 +809,51 @@ def custom_cycle(cell: Cell, order: Sequence[str | tuple[str, ...]], scene: str 
     from robocell.cell.scenes import _with_moves
 
     eq = _equipment(cell)
-    g0 = cell.grippers[0].id
+    entries = [e.split() if isinstance(e, str) else list(e) for e in order]
+    changes = [p[2] for p in entries if len(p) == 3 and p[0] == "change"]
+    # with a tool changer the gripper on the arm at the start is the one the last change couples
+    mounted = changes[-1] if changes and cell.tool_changer else cell.grippers[0].id
     state: dict[str, str | None] = {g.id: None for g in cell.grippers}
     ops: list[Operation] = []
-    for k, entry in enumerate(order):
-        parts = entry.split() if isinstance(entry, str) else list(entry)
-        if len(parts) not in (2, 3) or parts[0] not in ("take", "put", "load", "unload"):
-            raise InputError(f"order[{k}] = {entry!r}: write `<take|put|load|unload> <equipment> [gripper]`")
+    for k, (entry, parts) in enumerate(zip(order, entries, strict=True)):
+        if len(parts) not in (2, 3) or parts[0] not in ("take", "put", "load", "unload", "change"):
+            raise InputError(
+                f"order[{k}] = {entry!r}: write `<take|put|load|unload> <equipment> [gripper]` "
+                "or `change <tool stand> <gripper>`"
+            )
         action, e_id = parts[0], parts[1]
-        g = parts[2] if len(parts) == 3 else g0
+        g = parts[2] if len(parts) == 3 else mounted
+        if action == "change" and (len(parts) != 3 or cell.tool_changer is None):
+            raise InputError(
+                f"order[{k}] = {entry!r}: a change needs the cell's `tool_changer` "
+                "and names the gripper to couple"
+            )
         if e_id not in eq:
             raise InputError(f"order[{k}] = {entry!r}: unknown equipment `{e_id}`; known: {', '.join(eq)}")
         if g not in state:
             raise InputError(
                 f"order[{k}] = {entry!r}: unknown gripper `{g}`; the cell has {', '.join(state)}"
             )
+        if action == "change":
+            ops.append(Operation("change", e_id, g, ((g, None),), item="", replaces=mounted))
+            mounted = g
+            continue
         if action in ("take", "unload"):
             item = e_id if eq[e_id].kind == "machine" else (cell.incoming if e_id == cell.input else "blank")
+            grip = next(x for x in cell.grippers if x.id == g)
+            if not grip.can_hold(item):
+                raise InputError(
+                    f"order[{k}] = {entry!r}: gripper {g} does not hold {item_words(item)} "
+                    f"(it handles {', '.join(grip.handles or [])})"
+                )
             state[g] = item
         else:
             item = state[g] or "blank"
             state[g] = None
+        on_arm = [g] if cell.tool_changer else list(state)
         hold = tuple(
-            (gg, None if v is None else ("blank" if v == "blank" else "part")) for gg, v in state.items()
+            (gg, None if state[gg] is None else ("blank" if state[gg] == "blank" else "part"))
+            for gg in on_arm
         )
         ops.append(Operation(action, e_id, g, hold, item=item))  # type: ignore[arg-type]
     if not ops:
@@ -959,6 +1028,10 @@ def _explain(cn: CellNet, marking: np.ndarray) -> str:
             elif qm.kind in ("machine", "storage"):
                 reasons.append(
                     f"{qm.module} is empty" if now is None or "free" in now else f"not {qm.phrase} ({now})"
+                )
+            elif qm.kind == "changer":
+                reasons.append(
+                    f"gripper {qm.state.split(' ')[0]} is not on the arm" + (f" ({now})" if now else "")
                 )
             elif qm.kind == "gripper" and qm.state == "free":
                 reasons.append(f"gripper {qm.module} is not free" + (f" ({now})" if now else ""))

@@ -317,7 +317,10 @@ def _payload(lc: LoadedCell, move: Move) -> dict[str, Any]:
     c = lc.cell
     ls = length_scale(c.units)
     mass, com = 0.0, np.zeros(3)
+    on_arm = {g for g, _ in move.holding} if c.tool_changer else {g.id for g in c.grippers}
     for g in c.grippers:
+        if g.id not in on_arm:
+            continue  # waits on the tool stand
         mass += g.mass
         com += g.mass * np.asarray(g.com) * ls
     for _, held in move.holding:
@@ -616,5 +619,9 @@ def step_durations(lc: LoadedCell, plan: CellPlan) -> dict[int, float]:
     for i, s in enumerate(plan.cycle.steps):
         if isinstance(s, Operation):
             g = grippers[s.gripper]
-            out[i] = g.close_time if s.action in ("take", "unload") else g.open_time
+            if s.action == "change":
+                assert lc.cell.tool_changer is not None
+                out[i] = lc.cell.tool_changer.change_time
+            else:
+                out[i] = g.close_time if s.action in ("take", "unload") else g.open_time
     return out

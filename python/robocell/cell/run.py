@@ -68,7 +68,7 @@ def applicable_scenes(lc: LoadedCell) -> list[str]:
     out = ["one_gripper"]
     if c.storage:
         out.append("one_gripper_storage")
-    if len(c.grippers) == 2:
+    if len(c.grippers) == 2 and c.tool_changer is None:
         out.append("two_grippers")
     return out
 

@@ -24,7 +24,7 @@ from typing import Literal
 
 from robocell.cell.description import Cell
 
-Action = Literal["take", "put", "load", "unload"]
+Action = Literal["take", "put", "load", "unload", "change"]
 SCENES = ("one_gripper", "one_gripper_storage", "two_grippers")
 
 
@@ -40,6 +40,8 @@ class Operation:
     #: Stage of the part handled: "blank" (not yet machined), or the last machine it left.
     item: str = "blank"
     duration: float = 0.0
+    #: For a ``change`` at the tool stand: the gripper put down (``gripper`` is coupled).
+    replaces: str | None = None
 
     @property
     def label(self) -> str:
@@ -108,7 +110,30 @@ def service_cycle(c: Cell, scene: str) -> ServiceCycle:
     for action, eq, item in _ops_one_gripper(c, storage):
         held = None if action in ("put", "load") else ("blank" if item == "blank" else "part")
         ops.append(Operation(action, eq, g1, ((g1, held),), item=item))
-    return ServiceCycle(scene, _with_moves(ops))
+    return ServiceCycle(scene, _with_moves(with_tool_changes(c, ops)))
+
+
+def with_tool_changes(c: Cell, ops: list[Operation]) -> list[Operation]:
+    """With a tool changer: each take/unload uses the first gripper that holds its part
+    stage, the put/load after it the same gripper, and a ``change`` at the stand is put
+    before a take/unload whose gripper is not on the arm (the robot is empty there in the
+    one-gripper scenes). Without one the operations are returned as they are."""
+    tc = c.tool_changer
+    if tc is None:
+        return ops
+    need = [
+        next(g.id for g in c.grippers if g.can_hold(op.item)) if op.action in ("take", "unload") else None
+        for op in ops
+    ]
+    mounted = next((g for g in reversed(need) if g is not None), c.grippers[0].id)  # cyclic steady state
+    out: list[Operation] = []
+    for op, g in zip(ops, need, strict=True):
+        if g is not None and g != mounted:
+            out.append(Operation("change", tc.station, g, ((g, None),), item="", replaces=mounted))
+            mounted = g
+        held = op.holding[0][1]
+        out.append(replace(op, gripper=mounted, holding=((mounted, held),)))
+    return out
 
 
 def _two_grippers(c: Cell) -> ServiceCycle:

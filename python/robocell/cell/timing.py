@@ -476,6 +476,8 @@ def compare_scenes(
             reason = "the cell has no intermediate storage position (`storage` is empty)"
         if scene == "two_grippers" and len(cell.grippers) < 2:
             reason = "the robot has one gripper; this scene needs two on the arm"
+        elif scene == "two_grippers" and cell.tool_changer is not None:
+            reason = "the grippers are changed at a tool stand, one on the arm at a time"
         if reason:
             out.append(SceneResult(scene, False, reason, None, None, None, None, {}))
             continue
