@@ -30,6 +30,7 @@ equipment:
      point: [0, 0, 420], zone_group: 60, processing_time: 30}
   - {id: H2, kind: output_store, name: output store, frame: {xyz: [-360, 360, 0], rotation: -45}, point: [0, 0, 250], zone_group: 10}
   - {id: TS, kind: tool_stand, name: tool stand, frame: {xyz: [-420, -300, 0], rotation: 35}, point: [0, 0, 300], zone_group: 10}
+floor: 0
 route: [TO1, TO2]
 input: H1
 output: H2

@@ -19,6 +19,7 @@ equipment:
   - {id: T, kind: transfer_table, name: transfer table, frame: {xyz: [0, 520, 0], rotation: -90}, point: [0, 0, 320], zone_group: 10}
   - {id: L, kind: machine, machine: lathe, name: lathe, frame: {xyz: [560, 0, 0], rotation: 180}, point: [0, 0, 450],
      zone_group: 60, processing_time: 60}
+floor: 0
 route: [L]
 input: T
 output: T

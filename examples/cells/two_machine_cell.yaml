@@ -23,6 +23,7 @@ equipment:
   - {id: TO2, kind: machine, machine: vertical_mill, name: machining centre 2, frame: {xyz: [0, -540, 0], rotation: 90},
      point: [0, 0, 420], zone_group: 60, processing_time: 30}
   - {id: H2, kind: output_store, name: output store, frame: {xyz: [-360, 360, 0], rotation: -45}, point: [0, 0, 250], zone_group: 10}
+floor: 0
 route: [TO1, TO2]
 input: H1
 output: H2

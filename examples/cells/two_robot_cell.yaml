@@ -45,6 +45,7 @@ equipment:
   - {id: TO3, kind: machine, machine: vertical_mill, name: machining centre 3, frame: {xyz: [1760, 0, 0], rotation: 180},
      point: [0, 0, 420], zone_group: 60, processing_time: 25}
   - {id: H2, kind: output_store, name: output store, frame: {xyz: [1200, 520, 0], rotation: -90}, point: [0, 0, 250], zone_group: 10}
+floor: 0
 route: [TO1, TO2, TO3]
 input: H1
 output: H2

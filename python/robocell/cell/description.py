@@ -91,6 +91,9 @@ class RobotSpec(_Strict):
     #: Cartesian speed and acceleration of the straight departure/approach segments (length/s, /s²).
     cartesian_speed: float = Field(250.0, gt=0)
     cartesian_acceleration: float = Field(1000.0, gt=0)
+    #: Least distance (length units) the tool centre and the arm's skeleton (the segments
+    #: between its joint frames) keep from every obstacle box; a carried part adds half its size.
+    clearance: float = Field(20.0, ge=0)
     #: Default velocity / acceleration for joints whose file gives no limits (rad/s, rad/s²; m/s, m/s²).
     default_velocity: float = Field(1.0, gt=0)
     default_acceleration: float = Field(2.0, gt=0)
@@ -133,6 +136,26 @@ class Part(_Strict):
     size: tuple[float, float, float] | None = None
 
 
+class Obstacle(_Strict):
+    """An axis-aligned box the robot must keep clear of: corners ``min`` and ``max`` in
+    the equipment's frame (``equipment[].obstacles``) or the cell frame (``obstacles``),
+    length units. Describe a machine's body without its work zone (the column, the
+    enclosure walls), fences, pillars — the part points must lie outside every box."""
+
+    name: str | None = None
+    min: tuple[float, float, float]
+    max: tuple[float, float, float]
+    #: The box's own frame in the containing frame (default: the containing frame), for a
+    #: box turned with respect to it; ``min``/``max`` are in this frame.
+    frame: Frame | None = None
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Obstacle:
+        if any(a >= b for a, b in zip(self.min, self.max, strict=True)):
+            raise ValueError("every coordinate of `min` must be below the one of `max`")
+        return self
+
+
 class Equipment(_Strict):
     id: str
     kind: Kind
@@ -154,6 +177,8 @@ class Equipment(_Strict):
     safe_distance: float = Field(100.0, gt=0)
     processing_time: float = Field(0.0, ge=0)
     capacity: int = Field(1, ge=1)
+    #: Boxes of the equipment's body (its frame) the robot must keep clear of.
+    obstacles: list[Obstacle] = Field(default_factory=list)
 
     def removal_direction(self) -> Direction:
         if self.removal is not None:
@@ -209,6 +234,11 @@ class Cell(_Strict):
     route: list[str] = Field(min_length=1)
     input: str
     output: str
+    #: Boxes in the cell frame the robot must keep clear of (fences, pillars, conveyors' frames).
+    obstacles: list[Obstacle] = Field(default_factory=list)
+    #: Height of the floor in the cell frame (length units): the tool and the arm keep the
+    #: clearance above it. None: no floor check.
+    floor: float | None = None
     #: A gripper change at a tool stand (one gripper on the arm at a time).
     tool_changer: ToolChanger | None = None
     #: Intermediate storage positions used by the ``one_gripper_storage`` scene.
@@ -287,6 +317,10 @@ class LoadedCell:
         #: Field path of this cell → field path in the file (identity for a file's own
         #: cell; a station of a several-robot cell maps ``robot`` → ``robots[1]`` …).
         self.remap = remap or (lambda path: path)
+        #: Obstacle boxes of equipment outside this cell's equipment list that its robot
+        #: must still avoid (a station of a several-robot cell: the other robots' equipment),
+        #: as robocell.cell.collision.Box.
+        self.foreign_boxes: list[Any] = []
 
     def error(self, path: str, message: str) -> ModelError:
         """A ModelError located at a field path (nearest enclosing path with a position)."""

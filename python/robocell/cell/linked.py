@@ -486,7 +486,12 @@ def linked_result_dict(r: LinkedResult) -> dict[str, Any]:
             "robots": robots,
             "transfers": list(r.net.transfers),
         },
-        "layout": {"equipment": list(equipment.values()), "robots": layout_robots, "robot": layout_robots[0]},
+        "layout": {
+            "equipment": list(equipment.values()),
+            "robots": layout_robots,
+            "robot": layout_robots[0],
+            "obstacles": list({o["name"]: o for d in per for o in d["layout"]["obstacles"]}.values()),
+        },
         "moves": moves,
         "fitness": {
             "ok": all(f["ok"] for f in fit),

@@ -17,6 +17,7 @@ drive's limit are collected with where and why; planning goes on for the rest.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -24,6 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from robocell.cell.branches import BranchVariant, best_branch, best_key, compare_branches, rest_to_rest_time
+from robocell.cell.collision import BoxSet, Collision, cell_boxes, first_collision, points_inside
 from robocell.cell.description import ZONE_GROUPS, Direction, Equipment, Gripper, LoadedCell
 from robocell.cell.geometry import StationPoints, direction, frame_pose, length_scale, station_points
 from robocell.cell.scenes import Move, Operation, ServiceCycle
@@ -70,6 +72,8 @@ class Variant:
     tau: Array
     tool_xyz: Array
     metrics: dict[str, float]
+    #: The first point too close to an obstacle (robocell.cell.collision), None when clear.
+    collision: Collision | None = None
 
 
 @dataclass
@@ -461,9 +465,19 @@ def within_limits(v: Variant, robot: Robot, vmax: Array, amax: Array) -> bool:
     )
 
 
-def choose(variants: list[Variant], criterion: str, robot: Robot, vmax: Array, amax: Array) -> Variant:
+def choose(
+    variants: list[Variant],
+    criterion: str,
+    robot: Robot,
+    vmax: Array,
+    amax: Array,
+    check: Callable[[Variant], None] | None = None,
+) -> Variant:
     """The best variant by the criterion among those inside the joint limits (a spline
-    may wander outside them between knots); ties and NaNs fall back to duration."""
+    may wander outside them between knots); ties and NaNs fall back to duration. With
+    ``check`` (the collision check) the variants are checked in that order and the first
+    one inside the limits and clear of the obstacles wins — the others are not checked —
+    or, when none is clear, the best one (its collision is then a failure)."""
     key = "peak_force_ratio" if criterion == "peak_force" else criterion
 
     def score(v: Variant) -> tuple[bool, float, float]:
@@ -474,7 +488,14 @@ def choose(variants: list[Variant], criterion: str, robot: Robot, vmax: Array, a
             v.metrics["duration"],
         )
 
-    return min(variants, key=score)
+    ordered = sorted(variants, key=score)
+    if check is None:
+        return ordered[0]
+    for v in ordered:
+        check(v)
+        if v.collision is None and within_limits(v, robot, vmax, amax):
+            return v
+    return ordered[0]
 
 
 def plan_move(
@@ -484,6 +505,7 @@ def plan_move(
     move: Move,
     sols: dict[tuple[str, str], PointSolution],
     limits: tuple[Array, Array, Array],
+    boxes: BoxSet | None = None,
 ) -> PlannedMove:
     vmax, amax, tau_max = limits
     keys = [
@@ -508,6 +530,7 @@ def plan_move(
     if spec.family not in families:
         families.insert(0, spec.family)
     payload = _payload(lc, move)
+    check = _collision_check(lc, robot, move, points, boxes or BoxSet([]))
     for fam in families:
         try:
             v = plan_variant(robot, fam, qs, vmax, amax, payload, spec.samples)
@@ -524,18 +547,27 @@ def plan_move(
         except RobocellError as err:
             pm.violations.append(f"straight departure/approach: {err}")
     if pm.variants:
-        best = choose(pm.variants, lc.cell.criterion, robot, vmax, amax)
+        best = choose(
+            pm.variants,
+            lc.cell.criterion,
+            robot,
+            vmax,
+            amax,
+            check if boxes is not None and len(boxes) else None,
+        )
         if best.spline is None:
             pm.chosen = best
             pm.violations += limit_violations(best, robot, vmax, amax, tau_max)
             return pm
         refined = plan_variant(robot, best.label, qs, vmax, amax, payload, spec.samples, mode="per_segment")
         refined.metrics["peak_force_ratio"] = _force_ratio(refined, tau_max)
-        keep = (
-            refined
-            if within_limits(refined, robot, vmax, amax) or not within_limits(best, robot, vmax, amax)
-            else best
-        )
+        if boxes is not None and len(boxes):
+            check(refined)
+
+        def rank(v: Variant) -> tuple[bool, bool]:
+            return (not within_limits(v, robot, vmax, amax), v.collision is not None)
+
+        keep = refined if rank(refined) <= rank(best) else best
         keep.label = f"{best.label} ({'per-segment' if keep is refined else 'uniform'} time scaling)"
         pm.variants[pm.variants.index(best)] = keep  # the comparison shows what is used
         pm.chosen = keep
@@ -543,9 +575,32 @@ def plan_move(
     return pm
 
 
+def _collision_check(
+    lc: LoadedCell, robot: Robot, move: Move, points: list[PointSolution], boxes: BoxSet
+) -> Callable[[Variant], None]:
+    """A function that sets ``variant.collision`` and its ``collision_free`` metric (1 or
+    0; absent on variants never checked) for the obstacle boxes, with the move's
+    clearance, carried part and station zones."""
+    ls = length_scale(lc.cell.units)
+    size = lc.cell.part.size
+    part = 0.5 * max(size) * ls if (move.loaded and size) else 0.0
+    zones = [
+        (points[i].pose[:3, 3], float(np.linalg.norm(points[j].pose[:3, 3] - points[i].pose[:3, 3])))
+        for i, j in ((0, 1), (3, 2))
+    ]
+    clearance = lc.cell.the_robot.clearance * ls
+
+    def check(v: Variant) -> None:
+        v.collision = first_collision(robot, v.t, v.q, v.tool_xyz, boxes, clearance, part, zones)
+        v.metrics["collision_free"] = float(v.collision is None)
+
+    return check
+
+
 def limit_violations(v: Variant, robot: Robot, vmax: Array, amax: Array, tau_max: Array) -> list[str]:
-    """Every limit the chosen motion breaks, with joint, time and value."""
-    out = []
+    """Every limit the chosen motion breaks, with joint, time and value (and the first
+    obstacle it comes too close to)."""
+    out = [f"collision: {v.collision.words()}"] if v.collision is not None else []
     for j in range(robot.n):
         for name, x, lim in (("velocity", v.qd[:, j], vmax[j]), ("acceleration", v.qdd[:, j], amax[j])):
             k = int(np.argmax(np.abs(x)))
@@ -596,9 +651,12 @@ def plan_cycle(lc: LoadedCell, cycle: ServiceCycle) -> CellPlan:
                 f"{used.metrics[key]:.2f} for the posture's {used.label}); set robot.branch: best to use it"
             )
     phases["ik"] = (time.perf_counter() - t0) * 1e3
+    boxes = cell_boxes(lc)
+    inside = points_inside(boxes, [(eq, k, sol.pose[:3, 3]) for (eq, k), sol in sols.items()])
+    failures += [Failure("point inside an obstacle", eq, msg) for eq, msg in inside]
     t1 = time.perf_counter()
     moves = [
-        plan_move(lc, robot, i, s, sols, (vmax, amax, tau_max))
+        plan_move(lc, robot, i, s, sols, (vmax, amax, tau_max), boxes)
         for i, s in enumerate(cycle.steps)
         if isinstance(s, Move)
     ]

@@ -630,6 +630,7 @@ def _variants(r: Mapping[str, Any]) -> str:
                     _num(v.get("joint_travel"), 1, 180.0 / math.pi),
                     _int_or_num(v.get("moving_joints", "—")),
                     _num(v.get("peak_force_ratio"), 2),
+                    {1.0: "yes", 0.0: '<span class="bad">no</span>'}.get(v.get("collision_free"), "—"),
                     '<span class="ok">best</span>' if chosen else "",
                 ]
             )
@@ -644,18 +645,20 @@ def _variants(r: Mapping[str, Any]) -> str:
                     "joint travel [deg]",
                     "moving joints",
                     "peak force / limit",
+                    "clear of obstacles",
                     "chosen",
                 ],
                 rows,
                 cls,
-                numeric=[False, True, True, True, True, True, False],
+                numeric=[False, True, True, True, True, True, False, False],
             )
         )
     if not out:
         return _na("no variants were compared")
     head = (
         f"<p>Best variant per move chosen by <b>{_e(crit or 'the planner')}</b>; "
-        "the chosen one is marked ★.</p>"
+        "the chosen one is marked ★. Obstacles: variants are checked in the order of the "
+        "criterion until one is clear (— : not checked, or the cell has no obstacles).</p>"
     )
     return head + "\n".join(out)
 

@@ -150,6 +150,26 @@ def layout_svg(
             )
             pts += [np.array([bx - reach, by - reach]), np.array([bx + reach, by + reach])]
 
+    for k, ob in enumerate(layout.get("obstacles") or []):
+        ring = _arr(ob.get("footprint"), 2)
+        if ring is None or ring.shape != (4, 2):
+            continue
+        from matplotlib.patches import Polygon
+
+        ax.add_patch(
+            Polygon(
+                ring * 1000.0,
+                closed=True,
+                fc="#ced4da",
+                ec="#868e96",
+                hatch="//",
+                lw=0.8,
+                zorder=2,
+                label="obstacle" if k == 0 else None,
+            )
+        )
+        pts += [ring.min(axis=0) * 1000.0, ring.max(axis=0) * 1000.0]
+
     first_point = first_approach = True
     for e in equipment:
         frame = _arr(e.get("frame"), 2)

@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from robocell.cell import logic, timing
+from robocell.cell.collision import Box, cell_boxes
 from robocell.cell.description import LoadedCell, load_cell
 from robocell.cell.geometry import frame_pose, length_scale
 from robocell.cell.planner import CellPlan, plan_cycle, robot_reach, step_durations
@@ -279,6 +280,20 @@ def _layout(r: CellResult) -> dict[str, Any]:
     return {
         "equipment": eqs,
         "robot": {"name": plan.robot.name, "base": _list(plan.robot.base), "reach": robot_reach(plan.robot)},
+        "obstacles": [_footprint(b) for b in cell_boxes(lc).boxes if b.name != "the floor"],
+    }
+
+
+def _footprint(b: Box) -> dict[str, Any]:
+    """An obstacle box as its name, height range and XY footprint (cell frame, m)."""
+    lo, hi = b.lo, b.hi
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+    world = corners @ b.pose[:3, :3].T + b.pose[:3, 3]
+    ring = world[[0, 2, 6, 4], :2]  # bottom face, in order around it
+    return {
+        "name": b.name,
+        "footprint": _list(ring),
+        "z": [float(world[:, 2].min()), float(world[:, 2].max())],
     }
 
 

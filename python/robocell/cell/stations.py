@@ -23,6 +23,7 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from robocell.cell.collision import equipment_boxes
 from robocell.cell.description import Cell, CellRobot, Equipment, LoadedCell, RobotSpec, check_references
 
 
@@ -68,6 +69,8 @@ def split_stations(lc: LoadedCell) -> list[Station]:
             upstream = [m for m in c.route if m in robots[order[k - 1]].serves]
             sub._incoming = upstream[-1]  # a take from the transfer grips the part from there
         loaded = LoadedCell(sub, lc.file, lc.marks, lc.base_dir, _remap(lc, i, r, sub, take, put))
+        # the robot must also keep clear of the other robots' equipment
+        loaded.foreign_boxes = equipment_boxes(c, [e for e in c.equipment if e.id not in r.serves])
         check_references(loaded)
         stations.append(Station(k, r.id, loaded, take, put))
     return stations
@@ -187,6 +190,8 @@ def _station_cell(c: Cell, r: CellRobot, take: str | None, put: str | None) -> C
         input=take or c.input,
         output=put or c.output,
         storage=[s for s in c.storage if s in r.serves],
+        obstacles=c.obstacles,
+        floor=c.floor,
         scene=r.scene or c.scene,
         order=r.order,
         motion=c.motion,
