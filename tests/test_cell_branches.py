@@ -122,3 +122,16 @@ def test_report_shows_the_branch_comparison(demo):
     page = render_html(demo.to_dict())
     assert "IK branches around the cycle" in page
     assert page.count("(posture)") == 1
+
+
+def test_a_posture_whose_branch_misses_points_reports_the_flip():
+    # posture with the wrist flipped the other way: branch 3, on which TO1 and TO2 have no
+    # solution inside the limits — those points are solved on another branch, and said so
+    text = DEMO.read_text().replace("posture: [0, -90, 90, -90, -90, 0]", "posture: [0, -90, 90, -90, 90, 0]")
+    res = plan_cell(parse_cell(text, "flip.yaml", DEMO.parent))
+    flips = [n for n in res.plan.notes if n.startswith("branch flip")]
+    assert flips and all("branch 3" in n for n in flips)
+    assert {n.split(" of ")[1].split(" ")[0] for n in flips} >= {"TO1"}
+    reachable = {b.branch: b.reachable for b in res.plan.branches}
+    assert reachable[3] is False
+    assert "Planner notes" in render_html(res.to_dict())

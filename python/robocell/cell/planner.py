@@ -59,6 +59,8 @@ class PointSolution:
     q: Array
     ok: bool
     error: float
+    #: Solved off the cycle's branch: the pose has no solution on it inside the limits.
+    off_branch: bool = False
 
 
 @dataclass
@@ -180,11 +182,20 @@ def preferred_branch(robot: Robot, q0: Array) -> int | None:
 def solve_point(
     robot: Robot, name: str, eq: str, pose: Array, q_ref: Array, branch: int | None = None
 ) -> PointSolution:
-    sol = robot.ikine(pose, q_ref, branch=branch)
+    """IK of one characteristic point on ``branch`` (nearest ``q_ref`` when the pose has no
+    solution on it; ``off_branch`` says so)."""
+    off = False
+    if branch is not None:
+        try:
+            off = robot.ikine_a(pose).branch(branch) is None
+        except RobocellError:
+            off = False  # no closed form: branches do not apply
+    sol = robot.ikine(pose, q_ref, branch=None if off else branch)
     if not sol.success and branch is not None:
         sol = robot.ikine(pose, q_ref)
     err = float(np.linalg.norm(robot.fkine(sol.q)[:3, 3] - pose[:3, 3]))
-    return PointSolution(name, eq, pose, sol.q, bool(sol.success) and err <= POINT_TOLERANCE, err)
+    ok = bool(sol.success) and err <= POINT_TOLERANCE
+    return PointSolution(name, eq, pose, sol.q, ok, err, off and ok)
 
 
 def entry_candidates(eq: Equipment, gripper: Gripper) -> list[Direction]:
@@ -287,6 +298,12 @@ def solve_stations(
         if notes is not None and len(station_notes) > 1:
             notes.append(f"{eq.id}: " + "; ".join(station_notes))
         for kind, sol in (("approach", a), ("part", p)):
+            if sol.ok and sol.off_branch and notes is not None:
+                notes.append(
+                    f"branch flip: the {kind} point of {eq.id} has no solution on branch {branch} "
+                    "inside the joint limits; it is solved on another one, so the arm reconfigures "
+                    "within the cycle (robot.branch: best picks a branch that reaches every point)"
+                )
             if sol.ok:
                 q_ref = sol.q
                 continue

@@ -1001,6 +1001,13 @@ def _warnings(r: Mapping[str, Any], problems: Sequence[str]) -> str:
             out.append("<ul>" + "".join(f"<li>{_e(x)}</li>" for x in msgs) + "</ul>")
     if warnings:
         out.append("<h3>Warnings</h3><ul>" + "".join(f"<li>{_e(w)}</li>" for w in warnings) + "</ul>")
+    notes = [str(n) for n in _list(r.get("notes"))]
+    if notes:
+        out.append(
+            "<h3>Planner notes (entry sides, IK branches)</h3><ul>"
+            + "".join(f"<li>{_e(n)}</li>" for n in notes)
+            + "</ul>"
+        )
     if not failures and not viol and not deadlocks and not warnings and fitness.get("ok") is not False:
         out.append('<p class="ok">No warnings and no failures.</p>')
     return "\n".join(out)
