@@ -479,3 +479,23 @@ def test_report_of_the_demo_cell(root, tmp_path):
     # The report's points agree with the planner's: A_H of the first move in mm.
     x_mm = result["moves"][0]["points"][0]["xyz"][1] * 1000.0
     assert f"{x_mm:.2f}" in p.sections["moves"]["text"]
+
+
+def test_two_robot_report_renders_in_headless_chromium(chromium, root, tmp_path):
+    """The several-robot report (per-robot sections, joined net, stations table) renders."""
+    from robocell.cell.run import plan_cell
+
+    result = plan_cell(root / "examples" / "cells" / "two_robot_cell.yaml").to_dict()
+    index = write_report(result, tmp_path / "two")
+    shot = tmp_path / "two.png"
+    r = _run_chromium(
+        chromium, index, tmp_path, f"--screenshot={shot}", "--window-size=1280,4000", "--hide-scrollbars"
+    )
+    assert shot.is_file(), r.stderr[-2000:]
+    assert _console_errors(r.stderr) == []
+    assert _png_colours(shot)[2] > 200
+    dom = _run_chromium(chromium, index, tmp_path, "--dump-dom")
+    for sid in SECTIONS:
+        assert f'<section id="{sid}">' in dom.stdout, sid
+    assert dom.stdout.count("<h3>Robot R2</h3>") == 4
+    assert "could not be drawn" not in dom.stdout
