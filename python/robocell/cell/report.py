@@ -937,11 +937,11 @@ def _timing(r: Mapping[str, Any]) -> str:
                     _num(s.get("throughput_per_hour"), 1),
                     _num(s.get("robot_utilization"), 1, 100.0),
                     _e(s.get("bottleneck") or "—"),
-                    _yes(s.get("ok"), "works", "fails"),
+                    "does not apply" if s.get("applicable") is False else _yes(s.get("ok"), "works", "fails"),
                     _e(s.get("reason") or ""),
                 ]
             )
-            cls.append("best" if is_best else ("bad" if s.get("ok") is False else ""))
+            cls.append("best" if is_best else ("bad" if s.get("ok") is False and s.get("applicable") else ""))
         out.append("<h3>Service scenes side by side (§13.2)</h3>")
         out.append(
             _table(
