@@ -99,14 +99,18 @@ def test_joined_net_projects_onto_each_station_net(two_robots):
         assert len(projected) > 1
 
 
-def test_cycle_time_is_the_slowest_station_or_transfer(two_robots):
+def test_cycle_time_is_the_slowest_station_here(two_robots):
     t = two_robots.timing
-    assert t is not None and t.method == "max-plus"
-    assert t.cycle_time == pytest.approx(t.cycle_time_simulated, rel=1e-9)
+    assert t is not None and t.method == "simulation"  # the zone interlock: not an event graph
+    assert two_robots.net.cell_net.event_graph().is_marked_graph is False
     alone = [r.timing.cycle_time for r in two_robots.results]
     ops = [s.duration for r in two_robots.results for s in r.cycle.operations if s.equipment == "T1"]
-    assert t.cycle_time == pytest.approx(max([*alone, sum(ops)]), rel=1e-9)
-    assert t.bottleneck == "TO1"  # TO1's 40 s machining plus R1's steps around it
+    bound = max([*alone, sum(ops)])
+    # never below the stations' own cycle times; here R1's machine TO1 (40 s machining
+    # plus R1's steps around it) sets the pace and the interlock costs nothing
+    assert t.cycle_time >= bound * (1 - 1e-12)
+    assert t.cycle_time == pytest.approx(bound, rel=1e-9)
+    assert t.bottleneck == "TO1"
     assert t.parts_per_cycle == 1
     assert t.throughput_per_hour == pytest.approx(3600 / t.cycle_time)
     for rid, rt in t.robots.items():
@@ -121,7 +125,28 @@ def test_a_slower_downstream_station_sets_the_pace():
     r2 = slow.results[1].timing.cycle_time
     assert t.cycle_time == pytest.approx(r2, rel=1e-9)
     assert t.bottleneck == "TO2"
-    assert t.cycle_time == pytest.approx(t.cycle_time_simulated, rel=1e-9)
+
+
+def test_robots_never_share_a_transfer_zone(two_robots):
+    ln = two_robots.net
+    assert ln.zone_invariants() == {"T1": True}
+    mk = ln.cell_net.net.reachability().markings()
+    assert ln.exclusive(mk) == {"T1": True}
+    ids = ln.cell_net.net.place_ids
+    inside = [sum(mk[:, ids.index(p)] for p in ln.in_zone["T1"] if p.startswith(r)) for r in ("R1.", "R2.")]
+    assert np.any(inside[0] > 0) and np.any(inside[1] > 0)  # each robot does enter
+    assert not np.any((inside[0] > 0) & (inside[1] > 0))
+    # and in time: the intervals each robot spends in the zone never overlap
+    run = ln.cell_net.net.simulate_timed(400.0, 100_000, False)
+    spans = {}
+    for r in ("R1", "R2"):
+        ins = [f for f in run.trace if f.transition.startswith(f"{r}.move_") and f.transition.endswith("_T1")]
+        outs = [f for f in run.trace if f.transition.startswith(f"{r}.move_T1_")]
+        spans[r] = [(a.start, b.end) for a, b in zip(ins, outs, strict=False)]
+    assert spans["R1"] and spans["R2"]
+    for a0, a1 in spans["R1"]:
+        for b0, b1 in spans["R2"]:
+            assert a1 <= b0 + 1e-9 or b1 <= a0 + 1e-9, (a0, a1, b0, b1)
 
 
 def test_a_larger_transfer_buffer_keeps_the_invariant():
@@ -174,35 +199,47 @@ def test_linked_net_needs_a_cycle_per_station(two_robots):
 
 
 def test_joined_net_equals_hand_built_composition(two_robots):
-    """The joined net's reachability graph has as many states as the product of the
-    two station nets' graphs restricted by the buffer — computed here independently by
-    exploring the synchronised product of the two station graphs."""
+    """The joined net's reachability graph has as many states as the synchronised product
+    of the two station nets' graphs under the buffer (parts on T1) and the zone interlock
+    (who is inside T1's zone) — explored here independently of the joined net."""
     ln = two_robots.net
-    graphs = []
-    for scn in ln.station_nets:
-        g = scn.net.reachability()
-        graphs.append(g)
-    put = next(t for t in ln.station_nets[0].net.transitions if t.id.startswith("put_T1"))
-    take = next(t for t in ln.station_nets[1].net.transitions if t.id.startswith("take_T1"))
-    start = (0, 0, 1)  # (state of station 1, state of station 2, parts on T1)
-    seen = {start}
-    todo = [start]
+    graphs = [scn.net.reachability() for scn in ln.station_nets]
+
+    def role(k: int, tid: str) -> str | None:
+        """What station k's transition does at T1: put/take, enter/leave the zone."""
+        i = ln.station_nets[k].step_of.get(tid)
+        if i is None:
+            return None
+        s = ln.cycles[k].steps[i]
+        if getattr(s, "equipment", None) == "T1":
+            return s.action
+        if getattr(s, "target", None) == "T1":
+            return "enter"
+        if getattr(s, "source", None) == "T1":
+            return "leave"
+        return None
+
+    start = (0, 0, 1, None)  # (state of R1's net, state of R2's net, parts on T1, robot in the zone)
+    seen, todo = {start}, [start]
     while todo:
-        a, b, k = todo.pop()
-        for tid, a2 in graphs[0].successors(a):
-            if tid == put.id and k >= 1:
-                continue
-            n = (a2, b, k + (tid == put.id))
-            if n not in seen:
-                seen.add(n)
-                todo.append(n)
-        for tid, b2 in graphs[1].successors(b):
-            if tid == take.id and k <= 0:
-                continue
-            n = (a, b2, k - (tid == take.id))
-            if n not in seen:
-                seen.add(n)
-                todo.append(n)
+        a, b, parts, inside = todo.pop()
+        for k, state in ((0, a), (1, b)):
+            for tid, nxt in graphs[k].successors(state):
+                r, p, who = role(k, tid), parts, inside
+                if r == "put":
+                    p += 1
+                elif r == "take":
+                    p -= 1
+                elif r == "enter":
+                    if who is not None or (k == 0 and parts >= 1) or (k == 1 and parts < 1):
+                        continue
+                    who = k
+                elif r == "leave":
+                    who = None
+                n = (nxt, b, p, who) if k == 0 else (a, nxt, p, who)
+                if n not in seen:
+                    seen.add(n)
+                    todo.append(n)
     assert verify_linked(ln).states == len(seen)
 
 

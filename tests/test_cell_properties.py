@@ -109,7 +109,8 @@ def test_random_one_robot_cells(layout):
 @given(st.floats(5, 60), st.floats(5, 60), st.floats(-30, 30), st.floats(-30, 30))
 def test_random_two_robot_lines(p1, p2, a1, a2):
     """Two robots 1200 mm apart, a transfer table half way, one machine each at a random
-    angle: the line's cycle time is the slower station's (or the transfer's)."""
+    angle: the line's cycle time is at least the slower station's (or the transfer's),
+    and the robots never share the transfer zone."""
     indented = ROBOT.replace("\n  ", "\n    ").replace("  model", "    model", 1)
     equipment = (
         _station("H1", "input_store", 90, 520, 300)
@@ -137,7 +138,12 @@ def test_random_two_robot_lines(p1, p2, a1, a2):
     if res.timing is None:
         return
     t = res.timing
-    assert t.cycle_time == pytest.approx(t.cycle_time_simulated, rel=1e-9)
     alone = [r.timing.cycle_time for r in res.results if r.timing is not None]
     transfer = sum(s.duration for r in res.results for s in r.cycle.operations if s.equipment == "T1")
-    assert t.cycle_time == pytest.approx(max([*alone, transfer]), rel=1e-9)
+    assert t.cycle_time >= max([*alone, transfer]) * (1 - 1e-12)
+    # no slower than the two robots taking turns at everything (a crude upper bound)
+    crude = sum(
+        r.timing.robot.busy + max(m.processing for m in r.timing.machines.values()) for r in res.results
+    )
+    assert t.cycle_time <= crude + 1e-9
+    assert res.exclusive_zones == {"T1": True}

@@ -7,19 +7,25 @@ and gripper places and every transition prefixed by the robot id (``R1.robot_0``
 ``R1.G1_free``, ``R1.unload_TO1``); machines keep their ids (a machine belongs to one
 robot). A transfer position T between stations k and k+1 is a store in both station
 nets — an output store that always has room for station k, an input store that always
-has a part for station k+1. In the cell's net it becomes a bounded buffer of two places
-(§11 modularity: one module per element): ``T_free`` (capacity − parts) and ``T_holds``
-(parts). Station k's put moves a token T_free → T_holds, station k+1's take T_holds →
-T_free. In μ0 every transfer position holds one part — the production steady state, as
-every machine holds one (``initial="full"`` of the one-robot net).
+has a part for station k+1. In the cell's net it becomes two modules (§11 modularity):
 
-**Time.** Without the implicit gripper places the net is again a timed event graph, so
-the cycle time is its maximum cycle mean (max-plus), cross-checked against the
-earliest-firing simulation. Its circuits are the stations' own circuits and, for each
-transfer position, put → T_holds → take → T_free → put. So the line's cycle time is the
-largest of the stations' own cycle times and the transfers' (d_put + d_take)/capacity:
-the transfer position decouples the robots and the slowest station sets the pace
-(:attr:`LinkedTiming.bottleneck` names it).
+- a bounded **buffer** ``T_free`` (capacity − parts) / ``T_holds`` (parts): station k's
+  put moves a token T_free → T_holds, station k+1's take T_holds → T_free. In μ0 every
+  transfer position holds one part — the production steady state, as every machine
+  holds one (``initial="full"`` of the one-robot net);
+- a **zone interlock** ``T_zone`` (one token: nobody inside): a robot's move into T takes
+  the token and starts only when T can be served (a read arc on T_free for the robot
+  that puts, on T_holds for the one that takes), its move out of T gives it back. So a
+  robot waits at its previous station, not inside the other's reach, and
+  ``T_zone`` + the robot places inside the zone is a P-invariant of value 1 — mutual
+  exclusion proved from the structure (:meth:`LinkedNet.zone_invariants`).
+
+**Time.** The zone place has two input and two output transitions, so the net is not a
+timed event graph: its cycle time is the period of the earliest-firing simulation's
+periodic regime (exact for these deterministic nets). It is at least the largest of
+the stations' own cycle times and of the transfers' (d_put + d_take)/capacity — the
+bound the transfer alone would give — and :attr:`LinkedTiming.bottleneck` names the
+station circuit or transfer that reaches it when one does.
 """
 
 from __future__ import annotations
@@ -31,10 +37,20 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
+import numpy as np
+
 from robocell.cell.description import Cell, LoadedCell
-from robocell.cell.logic import CellNet, PlaceMeaning, Verification, cell_net, item_words, verify
+from robocell.cell.logic import (
+    CellNet,
+    PlaceMeaning,
+    Verification,
+    _invariant_words,
+    cell_net,
+    item_words,
+    verify,
+)
 from robocell.cell.run import CellResult, Progress, plan_one_robot, result_dict
-from robocell.cell.scenes import Operation, ServiceCycle
+from robocell.cell.scenes import Move, Operation, ServiceCycle
 from robocell.cell.stations import Station, split_stations
 from robocell.cell.timing import (
     ROBOT,
@@ -63,6 +79,32 @@ class LinkedNet:
     cycles: list[ServiceCycle]
     station_of: dict[str, str]
     transfers: list[str]
+    #: The robot places of the whole net that are inside each transfer position's zone.
+    in_zone: dict[str, list[str]] = field(default_factory=dict)
+
+    def zone_invariants(self) -> dict[str, bool]:
+        """For each transfer position, whether ``T_zone`` + the robot places inside its zone
+        is a P-invariant of value 1 (C·y = 0, y·μ0 = 1): then on every reachable marking at
+        most one robot is in the zone — mutual exclusion proved from the net's structure."""
+        net = self.cell_net.net
+        m = net.matrices()
+        m0 = net.initial_marking
+        out = {}
+        for t, inside in self.in_zone.items():
+            y = np.zeros(len(m.places), dtype=np.int64)
+            for p in [f"{t}_zone", *inside]:
+                y[m.places.index(p)] = 1
+            out[t] = bool(not np.any(m.C @ y) and int(y @ m0) == 1)
+        return out
+
+    def exclusive(self, markings: Any) -> dict[str, bool]:
+        """For each transfer position: at most one robot in its zone on every marking of
+        ``markings`` (rows: markings, columns: the net's places)."""
+        ids = self.cell_net.net.place_ids
+        return {
+            t: bool((markings[:, [ids.index(p) for p in ps]].sum(axis=1) <= 1).all()) if ps else True
+            for t, ps in self.in_zone.items()
+        }
 
     def station_trace(self, k: int, trace: Sequence[Firing]) -> list[Firing]:
         """The firings of station ``k``'s transitions, renamed to its own net's ids."""
@@ -113,6 +155,24 @@ def linked_net(cell: Cell, stations: Sequence[Station], cycles: Sequence[Service
         ):
             places.append({"id": pid, "tokens": tokens, "name": pid.replace("_", " "), "description": desc})
             meanings[pid] = PlaceMeaning(t, "storage", state, desc, phrase)
+    in_zone = {t: [] for t in transfers}  # robot places inside each transfer zone
+    for t in transfers:
+        inside = [
+            f"{st.robot_id}.robot_{i}"
+            for st, cycle in zip(stations, cycles, strict=True)
+            for i in _steps_in_zone(cycle, t)
+        ]
+        in_zone[t] = inside
+        robots_in = sum(
+            1 for st, cycle in zip(stations, cycles, strict=True) if 0 in _steps_in_zone(cycle, t)
+        )
+        if robots_in > 1:
+            raise InputError(f"two robots start in the zone of transfer position {t}")
+        desc = f"no robot is in the zone of transfer position {t}"
+        places.append(
+            {"id": f"{t}_zone", "tokens": 1 - robots_in, "name": f"{t} zone free", "description": desc}
+        )
+        meanings[f"{t}_zone"] = PlaceMeaning(f"{t} zone", "zone", "free", desc, f"the zone of {t} is free")
     transitions: list[dict[str, Any]] = []
     step_of: dict[str, int] = {}
     station_of: dict[str, str] = {}
@@ -142,16 +202,18 @@ def linked_net(cell: Cell, stations: Sequence[Station], cycles: Sequence[Service
                 meanings[new] = m
         for t in cn.net.to_dict()["transitions"]:
             orig, tid = t["id"], f"{rid}.{t['id']}"
-            transitions.append(
-                {
-                    **t,
-                    "id": tid,
-                    "name": f"{rid} {t.get('name') or orig}",
-                    "description": f"{_robot_words(rid, t.get('description') or orig)} ({rid})",
-                    "inputs": _transfer_arcs(cn, t["inputs"], rename, inputs=True),
-                    "outputs": _transfer_arcs(cn, t["outputs"], rename, inputs=False),
-                }
-            )
+            d = {
+                **t,
+                "id": tid,
+                "name": f"{rid} {t.get('name') or orig}",
+                "description": f"{_robot_words(rid, t.get('description') or orig)} ({rid})",
+                "inputs": _transfer_arcs(cn, t["inputs"], rename, inputs=True),
+                "outputs": _transfer_arcs(cn, t["outputs"], rename, inputs=False),
+            }
+            step = cycle.steps[cn.step_of[orig]] if orig in cn.step_of else None
+            if isinstance(step, Move):
+                _zone_arcs(d, step, st, transfers)
+            transitions.append(d)
             station_of[tid] = rid
             if orig in cn.step_of:
                 step_of[tid] = cn.step_of[orig]
@@ -168,7 +230,38 @@ def linked_net(cell: Cell, stations: Sequence[Station], cycles: Sequence[Service
         f"<cell net {cell.name}>",
     )
     whole = CellNet(cell, ServiceCycle(scene), "timed", net, meanings, step_of, machining, implicit)
-    return LinkedNet(whole, list(stations), nets, list(cycles), station_of, transfers)
+    return LinkedNet(whole, list(stations), nets, list(cycles), station_of, transfers, in_zone)
+
+
+def _steps_in_zone(cycle: ServiceCycle, t: str) -> list[int]:
+    """Indices i of the steps before which the robot is inside the zone of ``t``: from the
+    end of its move into ``t`` to the start of its move out (cyclically)."""
+    moves = [s for s in cycle.steps if isinstance(s, Move)]
+    inside = bool(moves) and moves[-1].target == t  # where the cycle leaves the robot
+    out = []
+    for i, s in enumerate(cycle.steps):
+        if isinstance(s, Move) and s.source == t:
+            inside = True  # still inside before the move out starts
+        if inside:
+            out.append(i)
+        if isinstance(s, Move):
+            inside = s.target == t
+    return out
+
+
+def _zone_arcs(d: dict[str, Any], move: Move, st: Station, transfers: list[str]) -> None:
+    """The interlock of a transfer zone on a robot's move: entering takes the zone token
+    and waits until the transfer position can be served (room for the robot that puts,
+    a part for the robot that takes — read arcs); leaving gives the token back."""
+    reads = dict(d.get("reads") or {})
+    if move.target in transfers and move.target in (st.puts_into, st.takes_from):
+        t = move.target
+        d["inputs"][f"{t}_zone"] = d["inputs"].get(f"{t}_zone", 0) + 1
+        reads[f"{t}_free" if st.puts_into == t else f"{t}_holds"] = 1
+    if move.source in transfers and move.source in (st.puts_into, st.takes_from):
+        d["outputs"][f"{move.source}_zone"] = d["outputs"].get(f"{move.source}_zone", 0) + 1
+    if reads:
+        d["reads"] = reads
 
 
 def _transfer_arcs(
@@ -244,9 +337,11 @@ class LinkedTiming:
 def time_linked(
     ln: LinkedNet, *, cycles_shown: int | None = None, max_firings: int = 400_000
 ) -> LinkedTiming:
-    """Cycle time (max-plus, cross-checked by simulation), throughput, utilization and the
-    Gantt rows of a several-robot cell. Raises :class:`~robocell.errors.LimitError` when
-    the joined net has no periodic regime (it deadlocks: :func:`verify` says where)."""
+    """Cycle time (max-plus when the joined net is a timed event graph, else the period of
+    the simulation's periodic regime — the zone interlocks make it so), throughput,
+    utilization and the Gantt rows of a several-robot cell. Raises
+    :class:`~robocell.errors.LimitError` when the joined net has no periodic regime (it
+    deadlocks: :func:`verify` says where)."""
     cn, cell = ln.cell_net, ln.cell_net.cell
     n_show = int(cycles_shown if cycles_shown is not None else cell.cycles_shown)
     run = cn.net.simulate_timed(None, max_firings, True)
@@ -292,6 +387,15 @@ def time_linked(
         gantt += _transfer_segments(ln, t, trace, t0, t1)
     best = max(circuits, key=lambda key: circuits[key])
     bottleneck = best if abs(circuits[best] - t_cycle) <= 1e-9 * max(1.0, t_cycle) else None
+    if t_cycle < circuits[best] * (1 - 1e-9):
+        warnings.append(
+            f"cycle time {t_cycle:.6g} s is below the circuit bound {circuits[best]:.6g} s of {best}"
+        )
+    if bottleneck is None:
+        warnings.append(
+            f"the cycle time {t_cycle:.4g} s is above every circuit's ({best}: {circuits[best]:.4g} s): "
+            "the robots wait for each other at the transfer zones"
+        )
     last = ln.stations[-1]
     parts = sum(1 for s in ln.cycles[-1].operations if s.action == "put" and s.equipment == last.cell.output)
     return LinkedTiming(
@@ -359,8 +463,19 @@ def _transfer_segments(ln: LinkedNet, t: str, trace: Sequence[Firing], t0: float
 
 def verify_linked(ln: LinkedNet, max_states: int = 1_000_000) -> Verification:
     """Deadlock-freedom, liveness, boundedness and the return to μ0 of the joined net,
-    with deadlocks in the cell's words (:class:`~robocell.cell.logic.Verification`)."""
-    return verify(ln.cell_net.cell, ln.cell_net.cycle, net=ln.cell_net, max_states=max_states)
+    with deadlocks in the cell's words (:class:`~robocell.cell.logic.Verification`), and
+    each transfer zone's mutual-exclusion P-invariant among the invariants."""
+    cn = ln.cell_net
+    ver = verify(cn.cell, cn.cycle, net=cn, max_states=max_states)
+    invs, msgs = list(ver.p_invariants), list(ver.messages)
+    for t, ok in ln.zone_invariants().items():
+        if ok:
+            invs.append(_invariant_words(cn, {p: 1 for p in [f"{t}_zone", *ln.in_zone[t]]}, 1))
+            msgs.append(f"the robots never share the zone of {t} (P-invariant {t}_zone + robots in it = 1)")
+        else:
+            msgs.append(f"the zone of {t} is not protected: two robots can be in it at once")
+    covered = set().union(*(set(y.weights) for y in invs)) >= set(cn.net.place_ids)
+    return replace(ver, p_invariants=invs, messages=msgs, covered_by_p_invariants=covered)
 
 
 # ---- the pipeline ----------------------------------------------------------------------
@@ -386,6 +501,11 @@ class LinkedResult:
     phases_ms: dict[str, float] = field(default_factory=dict)
 
     @property
+    def exclusive_zones(self) -> dict[str, bool]:
+        """Transfer position → the robots never share its zone (proved by a P-invariant)."""
+        return self.net.zone_invariants()
+
+    @property
     def scene(self) -> str:
         return "; ".join(
             f"{st.robot_id}: {r.scene}" for st, r in zip(self.stations, self.results, strict=True)
@@ -397,6 +517,7 @@ class LinkedResult:
         return (
             all(not r.plan.failures for r in self.results)
             and bool(self.verification.ok)
+            and all(self.exclusive_zones.values())
             and self.timing is not None
         )
 
@@ -501,7 +622,7 @@ def linked_result_dict(r: LinkedResult) -> dict[str, Any]:
                 for m in f["messages"]
             ],
         },
-        "petri": r.verification.to_dict(),
+        "petri": {**r.verification.to_dict(), "transfer_zones_exclusive": r.exclusive_zones},
         "timing": timing,
         "warnings": tagged("warnings") + (r.timing.warnings if r.timing else []),
         "notes": tagged("notes"),

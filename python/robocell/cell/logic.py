@@ -1017,7 +1017,7 @@ def _explain(cn: CellNet, marking: np.ndarray) -> str:
             continue
         t = nxt[0]
         reasons = []
-        for q, w in t.inputs.items():
+        for q, w in {**t.inputs, **t.reads}.items():
             if mk[q] >= w:
                 continue
             qm = cn.places[q]
@@ -1029,6 +1029,8 @@ def _explain(cn: CellNet, marking: np.ndarray) -> str:
                 reasons.append(
                     f"{qm.module} is empty" if now is None or "free" in now else f"not {qm.phrase} ({now})"
                 )
+            elif qm.kind == "zone":
+                reasons.append(f"another robot is in the zone of {qm.module.removesuffix(' zone')}")
             elif qm.kind == "changer":
                 reasons.append(
                     f"gripper {qm.state.split(' ')[0]} is not on the arm" + (f" ({now})" if now else "")

@@ -410,7 +410,7 @@ def _wait_label(nxt: Operation | Move) -> str:
         if nxt.action in ("unload", "take"):
             return f"waits at {nxt.equipment} until it can {nxt.action} it"
         return f"waits at {nxt.equipment} until it is free"
-    return f"waits at {nxt.source}"
+    return f"waits at {nxt.source} before moving to {nxt.target}"
 
 
 def _idle_label(prev: str | None, nxt: str | None) -> str:
