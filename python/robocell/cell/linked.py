@@ -136,101 +136,117 @@ def _station_meaning(rid: str, m: PlaceMeaning) -> PlaceMeaning:
     )
 
 
+@dataclass
+class _Joined:
+    """The joined net while it is built: place and transition dicts and their maps."""
+
+    places: list[dict[str, Any]] = field(default_factory=list)
+    meanings: dict[str, PlaceMeaning] = field(default_factory=dict)
+    transitions: list[dict[str, Any]] = field(default_factory=list)
+    step_of: dict[str, int] = field(default_factory=dict)
+    station_of: dict[str, str] = field(default_factory=dict)
+    machining: dict[str, str] = field(default_factory=dict)
+    implicit: list[str] = field(default_factory=list)
+
+    def place(self, pid: str, tokens: int, name: str, meaning: PlaceMeaning) -> None:
+        self.places.append({"id": pid, "tokens": tokens, "name": name, "description": meaning.description})
+        self.meanings[pid] = meaning
+
+
 def linked_net(cell: Cell, stations: Sequence[Station], cycles: Sequence[ServiceCycle]) -> LinkedNet:
     """Join the stations' timed nets at their transfer positions (see the module docstring).
     ``cycles[k]`` is station k's service cycle with its step durations (s)."""
     if len(stations) != len(cycles) or len(stations) < 2:
         raise InputError("linked_net needs one service cycle per station and at least two stations")
-    eq = {e.id: e for e in cell.equipment}
     transfers = [s.puts_into for s in stations[:-1] if s.puts_into is not None]
-    places: list[dict[str, Any]] = []
-    meanings: dict[str, PlaceMeaning] = {}
-    for t in transfers:
-        upstream = [m for m in cell.route if m in next(s for s in stations if s.puts_into == t).cell.route]
-        what = item_words(upstream[-1])
-        cap = eq[t].capacity
-        for pid, tokens, state, desc, phrase in (
-            (f"{t}_free", cap - 1, "free", f"transfer position {t} has room", f"{t} is free"),
-            (f"{t}_holds", 1, "holds", f"transfer position {t} holds {what}", f"{t} holds {what}"),
-        ):
-            places.append({"id": pid, "tokens": tokens, "name": pid.replace("_", " "), "description": desc})
-            meanings[pid] = PlaceMeaning(t, "storage", state, desc, phrase)
-    in_zone = {t: [] for t in transfers}  # robot places inside each transfer zone
-    for t in transfers:
-        inside = [
+    j = _Joined()
+    in_zone = {}
+    for k, t in enumerate(transfers):
+        _transfer_modules(j, cell, t, stations[k], stations[k + 1], cycles[k], cycles[k + 1])
+        in_zone[t] = [
             f"{st.robot_id}.robot_{i}"
-            for st, cycle in zip(stations, cycles, strict=True)
-            for i in _steps_in_zone(cycle, t)
+            for st, c in zip(stations, cycles, strict=True)
+            for i in _steps_in_zone(c, t)
         ]
-        in_zone[t] = inside
-        robots_in = sum(
-            1 for st, cycle in zip(stations, cycles, strict=True) if 0 in _steps_in_zone(cycle, t)
-        )
-        if robots_in > 1:
-            raise InputError(f"two robots start in the zone of transfer position {t}")
-        desc = f"no robot is in the zone of transfer position {t}"
-        places.append(
-            {"id": f"{t}_zone", "tokens": 1 - robots_in, "name": f"{t} zone free", "description": desc}
-        )
-        meanings[f"{t}_zone"] = PlaceMeaning(f"{t} zone", "zone", "free", desc, f"the zone of {t} is free")
-    transitions: list[dict[str, Any]] = []
-    step_of: dict[str, int] = {}
-    station_of: dict[str, str] = {}
-    machining: dict[str, str] = {}
-    implicit: list[str] = []
-    nets = []
-    for st, cycle in zip(stations, cycles, strict=True):
-        cn = cell_net(st.cell, cycle, detail="timed")
-        nets.append(cn)
-        rid = st.robot_id
-        rename: dict[str, str] = {}
-        for p in cn.net.to_dict()["places"]:
-            pid, m = p["id"], cn.places[p["id"]]
-            if m.kind == "store" and m.module in transfers:
-                continue  # replaced by the transfer buffer
-            if m.kind in ("robot", "gripper"):
-                new = f"{rid}.{pid}"
-                m = _station_meaning(rid, m)
-                p = {**p, "id": new, "description": m.description}
-                if pid in cn.implicit:
-                    implicit.append(new)
-            else:
-                new = pid
-            rename[pid] = new
-            if new not in meanings:
-                places.append(p)
-                meanings[new] = m
-        for t in cn.net.to_dict()["transitions"]:
-            orig, tid = t["id"], f"{rid}.{t['id']}"
-            d = {
-                **t,
-                "id": tid,
-                "name": f"{rid} {t.get('name') or orig}",
-                "description": f"{_robot_words(rid, t.get('description') or orig)} ({rid})",
-                "inputs": _transfer_arcs(cn, t["inputs"], rename, inputs=True),
-                "outputs": _transfer_arcs(cn, t["outputs"], rename, inputs=False),
-            }
-            step = cycle.steps[cn.step_of[orig]] if orig in cn.step_of else None
-            if isinstance(step, Move):
-                _zone_arcs(d, step, st, transfers)
-            transitions.append(d)
-            station_of[tid] = rid
-            if orig in cn.step_of:
-                step_of[tid] = cn.step_of[orig]
-            elif orig in cn.machining:
-                machining[tid] = cn.machining[orig]
+    nets = [_add_station(j, st, c, transfers) for st, c in zip(stations, cycles, strict=True)]
     scene = "; ".join(f"{st.robot_id}: {c.scene}" for st, c in zip(stations, cycles, strict=True))
     net = Net.from_dict(
         {
             "name": f"{cell.name}: {scene}",
             "description": "generated from the cell description: stations joined at their transfer positions",
-            "places": places,
-            "transitions": transitions,
+            "places": j.places,
+            "transitions": j.transitions,
         },
         f"<cell net {cell.name}>",
     )
-    whole = CellNet(cell, ServiceCycle(scene), "timed", net, meanings, step_of, machining, implicit)
-    return LinkedNet(whole, list(stations), nets, list(cycles), station_of, transfers, in_zone)
+    whole = CellNet(cell, ServiceCycle(scene), "timed", net, j.meanings, j.step_of, j.machining, j.implicit)
+    return LinkedNet(whole, list(stations), nets, list(cycles), j.station_of, transfers, in_zone)
+
+
+def _transfer_modules(
+    j: _Joined, cell: Cell, t: str, up: Station, down: Station, c_up: ServiceCycle, c_down: ServiceCycle
+) -> None:
+    """The buffer (``T_free``/``T_holds``, one part in μ0) and the zone interlock
+    (``T_zone``, free unless a robot's cycle starts inside it) of transfer position ``t``."""
+    what = item_words(up.cell.route[-1])
+    cap = next(e.capacity for e in cell.equipment if e.id == t)
+    for pid, tokens, state, desc, phrase in (
+        (f"{t}_free", cap - 1, "free", f"transfer position {t} has room", f"{t} is free"),
+        (f"{t}_holds", 1, "holds", f"transfer position {t} holds {what}", f"{t} holds {what}"),
+    ):
+        j.place(pid, tokens, pid.replace("_", " "), PlaceMeaning(t, "storage", state, desc, phrase))
+    robots_in = sum(1 for c in (c_up, c_down) if 0 in _steps_in_zone(c, t))
+    if robots_in > 1:
+        raise InputError(f"two robots start in the zone of transfer position {t}")
+    desc = f"no robot is in the zone of transfer position {t}"
+    j.place(
+        f"{t}_zone",
+        1 - robots_in,
+        f"{t} zone free",
+        PlaceMeaning(f"{t} zone", "zone", "free", desc, f"the zone of {t} is free"),
+    )
+
+
+def _add_station(j: _Joined, st: Station, cycle: ServiceCycle, transfers: list[str]) -> CellNet:
+    """Station ``st``'s timed net into the joined one: robot and gripper places and all
+    transitions prefixed with the robot id, transfer stores replaced by the buffer, the
+    moves into and out of a transfer zone given the interlock's arcs."""
+    cn = cell_net(st.cell, cycle, detail="timed")
+    rid = st.robot_id
+    rename: dict[str, str] = {}
+    for p in cn.net.to_dict()["places"]:
+        pid, m = p["id"], cn.places[p["id"]]
+        if m.kind == "store" and m.module in transfers:
+            continue  # replaced by the transfer buffer
+        new = f"{rid}.{pid}" if m.kind in ("robot", "gripper") else pid
+        if new != pid:
+            m = _station_meaning(rid, m)
+            if pid in cn.implicit:
+                j.implicit.append(new)
+        rename[pid] = new
+        if new not in j.meanings:
+            j.places.append({**p, "id": new, "description": m.description})
+            j.meanings[new] = m
+    for t in cn.net.to_dict()["transitions"]:
+        orig, tid = t["id"], f"{rid}.{t['id']}"
+        d = {
+            **t,
+            "id": tid,
+            "name": f"{rid} {t.get('name') or orig}",
+            "description": f"{_robot_words(rid, t.get('description') or orig)} ({rid})",
+            "inputs": _transfer_arcs(cn, t["inputs"], rename, inputs=True),
+            "outputs": _transfer_arcs(cn, t["outputs"], rename, inputs=False),
+        }
+        step = cycle.steps[cn.step_of[orig]] if orig in cn.step_of else None
+        if isinstance(step, Move):
+            _zone_arcs(d, step, st, transfers)
+        j.transitions.append(d)
+        j.station_of[tid] = rid
+        if orig in cn.step_of:
+            j.step_of[tid] = cn.step_of[orig]
+        elif orig in cn.machining:
+            j.machining[tid] = cn.machining[orig]
+    return cn
 
 
 def _steps_in_zone(cycle: ServiceCycle, t: str) -> list[int]:
