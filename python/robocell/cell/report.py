@@ -919,47 +919,54 @@ def _timing(r: Mapping[str, Any]) -> str:
         )
     scenes = [_dict(s) for s in _list(t.get("scenes"))]
     if scenes:
-        chosen = _dict(r.get("cell")).get("scene")
-        ok_cts = [
-            float(s["cycle_time"])
-            for s in scenes
-            if s.get("ok") and isinstance(s.get("cycle_time"), (int, float))
-        ]
-        best = min(ok_cts) if ok_cts else None
-        srows, cls = [], []
-        for s in scenes:
-            is_best = best is not None and s.get("ok") and s.get("cycle_time") == best
-            name = _e(s.get("scene", "?")) + (" (this cell)" if s.get("scene") == chosen else "")
-            srows.append(
-                [
-                    ("★ " if is_best else "") + name,
-                    _num(s.get("cycle_time"), 3),
-                    _num(s.get("throughput_per_hour"), 1),
-                    _num(s.get("robot_utilization"), 1, 100.0),
-                    _e(s.get("bottleneck") or "—"),
-                    "does not apply" if s.get("applicable") is False else _yes(s.get("ok"), "works", "fails"),
-                    _e(s.get("reason") or ""),
-                ]
-            )
-            cls.append("best" if is_best else ("bad" if s.get("ok") is False and s.get("applicable") else ""))
         out.append("<h3>Service scenes side by side (§13.2)</h3>")
-        out.append(
-            _table(
-                [
-                    "scene",
-                    "cycle time [s]",
-                    "throughput [parts/h]",
-                    "robot utilization [%]",
-                    "bottleneck",
-                    "works",
-                    "reason",
-                ],
-                srows,
-                cls,
-                numeric=[False, True, True, True, False, False, False],
-            )
-        )
+        out.append(_scenes_table(scenes, _dict(r.get("cell")).get("scene")))
+    for st in (_dict(x) for x in _list(r.get("stations"))):
+        st_scenes = [_dict(s) for s in _list(_dict(st.get("timing")).get("scenes"))]
+        if st_scenes:
+            out.append(f"<h3>Robot {_e(st.get('robot', '?'))}: its scenes side by side (station alone)</h3>")
+            out.append(_scenes_table(st_scenes, _dict(st.get("cell")).get("scene")))
     return "\n".join(out)
+
+
+def _scenes_table(scenes: Sequence[Mapping[str, Any]], chosen: Any) -> str:
+    """The §13.2 comparison of the service scenes on one cell (★: the fastest that works)."""
+    ok_cts = [
+        float(s["cycle_time"])
+        for s in scenes
+        if s.get("ok") and isinstance(s.get("cycle_time"), (int, float))
+    ]
+    best = min(ok_cts) if ok_cts else None
+    srows, cls = [], []
+    for s in scenes:
+        is_best = best is not None and s.get("ok") and s.get("cycle_time") == best
+        name = _e(s.get("scene", "?")) + (" (this cell)" if s.get("scene") == chosen else "")
+        srows.append(
+            [
+                ("★ " if is_best else "") + name,
+                _num(s.get("cycle_time"), 3),
+                _num(s.get("throughput_per_hour"), 1),
+                _num(s.get("robot_utilization"), 1, 100.0),
+                _e(s.get("bottleneck") or "—"),
+                "does not apply" if s.get("applicable") is False else _yes(s.get("ok"), "works", "fails"),
+                _e(s.get("reason") or ""),
+            ]
+        )
+        cls.append("best" if is_best else ("bad" if s.get("ok") is False and s.get("applicable") else ""))
+    return _table(
+        [
+            "scene",
+            "cycle time [s]",
+            "throughput [parts/h]",
+            "robot utilization [%]",
+            "bottleneck",
+            "works",
+            "reason",
+        ],
+        srows,
+        cls,
+        numeric=[False, True, True, True, False, False, False],
+    )
 
 
 def _warnings(r: Mapping[str, Any], problems: Sequence[str]) -> str:
