@@ -3,17 +3,32 @@
 //!
 //! Storage: every marking is bit-packed (each place gets the bits its largest count
 //! so far needs, widened — and the arena re-packed — when a count outgrows them; a
-//! safe net costs one bit per place) and kept in one byte arena, `row_bytes` per
-//! marking. An open-addressing table of `u32` state numbers, hashed on the packed
-//! row, finds duplicates. Edges are kept in compressed-sparse-row form: `u32` target
-//! plus `u16` transition label per edge and one `u32` offset per state. With
-//! breadth-first search states are expanded in number order, so the rows fill in
-//! order; depth-first edges are sorted into rows at the end.
+//! safe net costs one bit per place; no field straddles a 64-bit word) and kept in
+//! one byte arena, `row_bytes` per marking. An open-addressing table of `u32` state
+//! numbers with 32 hash bits beside each, hashed on the packed row, finds duplicates.
+//! Edges are kept in compressed-sparse-row form: `u32` target plus `u16` transition
+//! label per edge and one `u32` offset per state.
+//!
+//! Speed: the transitions are compiled against the bit layout, so enabledness is a
+//! few mask compares on the packed words and firing is a subtract and an add per
+//! touched word (multi-bit counts, weights > 1, capacities and inhibitors get a
+//! per-field check; a count that would outgrow its field takes a slow path that
+//! widens it). Breadth-first search expands the queue in batches of a few thousand
+//! successors: (A) every successor row and its hash is generated, (B) the successors
+//! are looked up in the table with the slots and the stored rows prefetched well
+//! ahead, new ones entered provisionally, (C) in one pass in order, the new ones get
+//! their state numbers and the edges are written. With `threads` ≠ 1 phases A and B
+//! run on several cores (the table is split into shards by hash bits, one per
+//! thread); phase C is sequential, so the state numbering is exactly that of the
+//! sequential search, whatever the number of threads. Depth-first search expands
+//! one state per batch, sequentially.
 //!
 //! Exploration stops at `max_states`, `max_seconds`, `max_bytes` or when the progress
 //! callback returns `false`, and then reports `complete = false` with the limit.
 
 use std::time::Instant;
+
+use rayon::prelude::*;
 
 use crate::error::{PetriError, Result};
 use crate::net::{Marking, Net};
@@ -39,6 +54,11 @@ pub struct Limits {
     pub max_bytes: Option<usize>,
     /// Search order.
     pub strategy: Strategy,
+    /// Worker threads of a breadth-first search: 1 = sequential, 0 = one per
+    /// available core (default). The graph, its state numbering included, is the
+    /// same for every value; small graphs never start a thread. Depth-first search
+    /// is always sequential.
+    pub threads: usize,
 }
 
 impl Default for Limits {
@@ -48,6 +68,7 @@ impl Default for Limits {
             max_seconds: None,
             max_bytes: None,
             strategy: Strategy::Bfs,
+            threads: 0,
         }
     }
 }
@@ -94,13 +115,16 @@ pub struct Progress {
     pub bytes: usize,
 }
 
-/// Bit layout of a packed marking.
+/// Bit layout of a packed marking; a field never straddles two 64-bit words.
 #[derive(Debug, Clone, PartialEq)]
 struct Layout {
     offset: Vec<u32>,
     width: Vec<u32>,
     row_bytes: usize,
     words: usize,
+    /// Mask of the bytes of the last word that belong to the row (the arena is read
+    /// a whole word at a time, so the last word also reads the next row's bytes).
+    last_mask: u64,
 }
 
 fn bits_for(v: u32) -> u32 {
@@ -112,54 +136,48 @@ impl Layout {
         let mut offset = Vec::with_capacity(width.len());
         let mut o = 0u32;
         for &w in &width {
+            if o % 64 + w > 64 {
+                o = o.div_ceil(64) * 64;
+            }
             offset.push(o);
             o += w;
         }
         let row_bytes = (o as usize).div_ceil(8).max(1);
+        let tail = row_bytes % 8;
         Layout {
             offset,
             width,
             row_bytes,
             words: row_bytes.div_ceil(8),
+            last_mask: if tail == 0 {
+                u64::MAX
+            } else {
+                (1u64 << (8 * tail)) - 1
+            },
         }
     }
 
-    fn max(&self, p: usize) -> u32 {
-        if self.width[p] >= 32 {
-            u32::MAX
-        } else {
-            (1u32 << self.width[p]) - 1
-        }
+    fn max(&self, p: usize) -> u64 {
+        (1u64 << self.width[p]) - 1
+    }
+
+    /// Word index, shift and mask of the field of place p.
+    #[inline]
+    fn field(&self, p: usize) -> (usize, u32, u64) {
+        let o = self.offset[p];
+        ((o / 64) as usize, o % 64, self.max(p))
     }
 
     #[inline]
     fn get(&self, words: &[u64], p: usize) -> u32 {
-        let o = self.offset[p] as usize;
-        let w = self.width[p];
-        let i = o / 64;
-        let s = o % 64;
-        let mask: u64 = if w >= 64 { u64::MAX } else { (1u64 << w) - 1 };
-        let mut v = words[i] >> s;
-        if s + w as usize > 64 {
-            v |= words[i + 1] << (64 - s);
-        }
-        (v & mask) as u32
+        let (i, s, mask) = self.field(p);
+        ((words[i] >> s) & mask) as u32
     }
 
     #[inline]
     fn set(&self, words: &mut [u64], p: usize, value: u32) {
-        let o = self.offset[p] as usize;
-        let w = self.width[p] as usize;
-        let i = o / 64;
-        let s = o % 64;
-        let mask: u64 = (1u64 << w) - 1;
-        let v = u64::from(value) & mask;
-        words[i] = (words[i] & !(mask << s)) | (v << s);
-        if s + w > 64 {
-            let spill = 64 - s;
-            let hmask = mask >> spill;
-            words[i + 1] = (words[i + 1] & !hmask) | (v >> spill);
-        }
+        let (i, s, mask) = self.field(p);
+        words[i] = (words[i] & !(mask << s)) | ((u64::from(value) & mask) << s);
     }
 
     fn encode(&self, m: &[u32], words: &mut [u64]) {
@@ -171,33 +189,43 @@ impl Layout {
 }
 
 #[inline]
-fn word_at(row: &[u8], k: usize) -> u64 {
-    let start = k * 8;
-    if start + 8 <= row.len() {
-        let mut b = [0u8; 8];
-        b.copy_from_slice(&row[start..start + 8]);
-        u64::from_le_bytes(b)
-    } else {
-        let mut v = 0u64;
-        for (i, &x) in row[start.min(row.len())..].iter().enumerate() {
-            v |= u64::from(x) << (8 * i);
-        }
-        v
-    }
+fn read_word(arena: &[u8], at: usize) -> u64 {
+    let mut b = [0u8; 8];
+    b.copy_from_slice(&arena[at..at + 8]);
+    u64::from_le_bytes(b)
 }
 
+/// Packed words of state i. The arena always holds `words * 8 - row_bytes` bytes of
+/// padding after the last row, so every row can be read a whole word at a time.
 #[inline]
-fn load(arena: &[u8], row_bytes: usize, i: usize, words: &mut [u64]) {
-    let row = &arena[i * row_bytes..(i + 1) * row_bytes];
+fn load(arena: &[u8], layout: &Layout, i: usize, words: &mut [u64]) {
+    let at = i * layout.row_bytes;
     for (k, w) in words.iter_mut().enumerate() {
-        *w = word_at(row, k);
+        *w = read_word(arena, at + 8 * k);
+    }
+    if let Some(last) = words.last_mut() {
+        *last &= layout.last_mask;
     }
 }
 
 #[inline]
-fn to_bytes(words: &[u64], bytes: &mut [u8]) {
-    for (k, w) in words.iter().enumerate() {
-        bytes[k * 8..k * 8 + 8].copy_from_slice(&w.to_le_bytes());
+fn same_row(arena: &[u8], layout: &Layout, i: usize, words: &[u64]) -> bool {
+    let at = i * layout.row_bytes;
+    let n = words.len();
+    for k in 0..n - 1 {
+        if read_word(arena, at + 8 * k) != words[k] {
+            return false;
+        }
+    }
+    read_word(arena, at + 8 * (n - 1)) & layout.last_mask == words[n - 1]
+}
+
+/// Append a row (its packed words) to an arena of `states` rows, keeping the padding.
+#[inline]
+fn push_row(arena: &mut Vec<u8>, layout: &Layout, states: usize, words: &[u64]) {
+    arena.truncate(states * layout.row_bytes);
+    for w in words {
+        arena.extend_from_slice(&w.to_le_bytes());
     }
 }
 
@@ -217,10 +245,11 @@ fn hash(words: &[u64]) -> u64 {
     mum(h, 0x8EBC_6AF0_9C88_C6E3)
 }
 
-const EMPTY: u32 = u32::MAX;
 const EMPTY_SLOT: u64 = u64::MAX;
+/// Largest state number + 1 (u32::MAX marks nothing, but stays unused).
+const MAX_STATES: usize = u32::MAX as usize - 1;
 
-/// Cache prefetch hint for the hash-table slot a lookup will read next.
+/// Cache prefetch hint for data a lookup will read soon.
 #[inline]
 fn prefetch<T>(x: &T) {
     #[cfg(target_arch = "x86_64")]
@@ -237,12 +266,6 @@ fn prefetch<T>(x: &T) {
 #[inline]
 fn tag_of(h: u64) -> u32 {
     (h >> 32) as u32
-}
-
-#[inline]
-fn same_row(arena: &[u8], rb: usize, k: usize, words: &[u64]) -> bool {
-    let row = &arena[k * rb..(k + 1) * rb];
-    words.iter().enumerate().all(|(i, &w)| word_at(row, i) == w)
 }
 
 /// The reachability graph of a net (or the explored part of it when `complete` is false).
@@ -270,65 +293,789 @@ pub struct ReachabilityGraph {
     frontier: Vec<u32>,
 }
 
-struct Compiled {
-    inputs: Vec<Vec<(usize, u32)>>,
-    tests: Vec<Vec<(usize, u32)>>,
-    inhib: Vec<Vec<(usize, u32)>>,
-    change: Vec<Vec<(usize, i64)>>,
-    cap: Vec<Option<u32>>,
+/// Per-word part of a compiled transition: enabled when `x & need == need` and
+/// `x & forbid == 0` (one-bit places); firing gives `x - sub + add`, valid only when
+/// `(x - sub) & room == 0` (one-bit output places must be empty before the add).
+#[derive(Debug, Clone, Copy)]
+struct WordOp {
+    word: usize,
+    need: u64,
+    forbid: u64,
+    sub: u64,
+    add: u64,
+    room: u64,
 }
 
-impl Compiled {
-    fn new(net: &Net) -> Compiled {
-        Compiled {
-            inputs: net.transitions.iter().map(|t| t.inputs.clone()).collect(),
-            tests: net.transitions.iter().map(|t| t.reads.clone()).collect(),
-            inhib: net
-                .transitions
+/// Per-field condition of a compiled transition (multi-bit places, weights > 1,
+/// capacities, inhibitors beyond the one-bit case).
+#[derive(Debug, Clone, Copy)]
+enum Cond {
+    /// Count ≥ w (input or read arc).
+    AtLeast(u64),
+    /// Count < w (inhibitor arc).
+    Below(u64),
+    /// Count − sub + add ≤ limit (output place; limit = min(capacity, field maximum)).
+    /// Failing it sends the transition to the slow path (disabled by the capacity,
+    /// or the field must widen).
+    Room { sub: u64, add: u64, limit: u64 },
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Check {
+    word: usize,
+    shift: u32,
+    mask: u64,
+    cond: Cond,
+}
+
+/// The transitions compiled against one layout, in flat (CSR) arrays.
+#[derive(Debug, Clone)]
+struct Fast {
+    op_start: Vec<usize>,
+    ops: Vec<WordOp>,
+    check_start: Vec<usize>,
+    checks: Vec<Check>,
+    gain_start: Vec<usize>,
+    gains: Vec<usize>,
+    /// Per transition: its only word op when it touches one word and needs no
+    /// per-field check (the fast path; a failed room test falls back to the rest).
+    simple: Vec<Option<WordOp>>,
+}
+
+impl Fast {
+    fn new(net: &Net, layout: &Layout, change: &[Vec<(usize, i64)>]) -> Fast {
+        let mut f = Fast {
+            op_start: vec![0],
+            ops: Vec::new(),
+            check_start: vec![0],
+            checks: Vec::new(),
+            gain_start: vec![0],
+            gains: Vec::new(),
+            simple: Vec::new(),
+        };
+        for (t, tr) in net.transitions.iter().enumerate() {
+            let mut ops: Vec<WordOp> = Vec::new();
+            let word_op = |ops: &mut Vec<WordOp>, word: usize| -> usize {
+                match ops.iter().position(|o| o.word == word) {
+                    Some(k) => k,
+                    None => {
+                        ops.push(WordOp {
+                            word,
+                            need: 0,
+                            forbid: 0,
+                            sub: 0,
+                            add: 0,
+                            room: 0,
+                        });
+                        ops.len() - 1
+                    }
+                }
+            };
+            let mut tests: Vec<Check> = Vec::new();
+            let mut rooms: Vec<Check> = Vec::new();
+            for (&(p, w), consumes) in tr
+                .inputs
                 .iter()
-                .map(|t| t.inhibitors.clone())
-                .collect(),
-            change: net.transitions.iter().map(|t| t.change()).collect(),
-            cap: net.places.iter().map(|p| p.capacity).collect(),
+                .map(|e| (e, true))
+                .chain(tr.reads.iter().map(|e| (e, false)))
+            {
+                let (word, shift, mask) = layout.field(p);
+                let k = word_op(&mut ops, word);
+                let w = u64::from(w);
+                if mask == 1 && w == 1 {
+                    ops[k].need |= 1 << shift;
+                } else {
+                    tests.push(Check {
+                        word,
+                        shift,
+                        mask,
+                        cond: Cond::AtLeast(w),
+                    });
+                }
+                if consumes && w <= mask {
+                    ops[k].sub |= w << shift;
+                }
+            }
+            for &(p, w) in &tr.inhibitors {
+                let (word, shift, mask) = layout.field(p);
+                let w = u64::from(w);
+                if mask == 1 && w == 1 {
+                    let k = word_op(&mut ops, word);
+                    ops[k].forbid |= 1 << shift;
+                } else if w <= mask {
+                    // (w above the field maximum: always true at this layout.)
+                    tests.push(Check {
+                        word,
+                        shift,
+                        mask,
+                        cond: Cond::Below(w),
+                    });
+                }
+            }
+            for &(p, h) in &tr.outputs {
+                let (word, shift, mask) = layout.field(p);
+                let k = word_op(&mut ops, word);
+                let h = u64::from(h);
+                let cap = net.places[p].capacity.map(u64::from);
+                if mask == 1 && h == 1 && cap != Some(0) {
+                    ops[k].room |= 1 << shift;
+                } else {
+                    let sub = tr
+                        .inputs
+                        .iter()
+                        .find(|e| e.0 == p)
+                        .map_or(0, |e| u64::from(e.1));
+                    rooms.push(Check {
+                        word,
+                        shift,
+                        mask,
+                        cond: Cond::Room {
+                            sub,
+                            add: h,
+                            limit: cap.map_or(mask, |c| c.min(mask)),
+                        },
+                    });
+                }
+                if h <= mask {
+                    ops[k].add |= h << shift;
+                }
+            }
+            ops.sort_by_key(|o| o.word);
+            f.simple
+                .push(if ops.len() == 1 && tests.is_empty() && rooms.is_empty() {
+                    Some(ops[0])
+                } else {
+                    None
+                });
+            f.ops.extend_from_slice(&ops);
+            f.op_start.push(f.ops.len());
+            // Tests first: a room check may assume the inputs are there.
+            f.checks.extend_from_slice(&tests);
+            f.checks.extend_from_slice(&rooms);
+            f.check_start.push(f.checks.len());
+            f.gains
+                .extend(change[t].iter().filter(|e| e.1 > 0).map(|e| e.0));
+            f.gain_start.push(f.gains.len());
         }
+        f
+    }
+}
+
+/// Outcome of the slow path of one firing.
+enum Slow {
+    Disabled,
+    Fire,
+    Widen(usize, u32),
+    Stop(StopReason),
+}
+
+/// A stop or a widening met while generating successors.
+enum Event {
+    Widen(usize, u32),
+    Stop(StopReason),
+}
+
+/// The net and its compiled transitions (read-only during a batch, shared by threads).
+struct Model<'a> {
+    net: &'a Net,
+    change: Vec<Vec<(usize, i64)>>,
+    layout: Layout,
+    fast: Fast,
+}
+
+impl Model<'_> {
+    /// Exact firing of t at the packed row (decoded per place); `out` gets the
+    /// successor when the result is `Fire`.
+    fn slow(&self, t: usize, row: &[u64], out: &mut [u64]) -> Slow {
+        let tr = &self.net.transitions[t];
+        let count = |p: usize| u64::from(self.layout.get(row, p));
+        if !tr
+            .inputs
+            .iter()
+            .chain(tr.reads.iter())
+            .all(|&(p, w)| count(p) >= u64::from(w))
+            || !tr.inhibitors.iter().all(|&(p, w)| count(p) < u64::from(w))
+        {
+            return Slow::Disabled;
+        }
+        let next = |p: usize, d: i64| (count(p) as i64 + d) as u64;
+        for &(p, d) in &self.change[t] {
+            if let Some(c) = self.net.places[p].capacity {
+                if next(p, d) > u64::from(c) {
+                    return Slow::Disabled;
+                }
+            }
+        }
+        for &(p, d) in &self.change[t] {
+            let v = next(p, d);
+            let Ok(v32) = u32::try_from(v) else {
+                return Slow::Stop(StopReason::Capacity(format!(
+                    "a token count of place {} exceeds {}",
+                    self.net.places[p].id,
+                    u32::MAX
+                )));
+            };
+            if v > self.layout.max(p) {
+                return Slow::Widen(p, v32);
+            }
+        }
+        out.copy_from_slice(row);
+        for &(p, d) in &self.change[t] {
+            self.layout.set(out, p, next(p, d) as u32);
+        }
+        Slow::Fire
+    }
+
+    /// Append every successor of the packed row to `gen`.
+    #[inline(always)]
+    fn successors(&self, row: &[u64], gen: &mut Gen) -> Option<Event> {
+        let f = &self.fast;
+        let nt = f.op_start.len() - 1;
+        for t in 0..nt {
+            if let Some(o) = f.simple[t] {
+                // One word, one-bit places only: mask tests, subtract, add.
+                let x = row[o.word];
+                if x & o.need != o.need || x & o.forbid != 0 {
+                    continue;
+                }
+                let y = x.wrapping_sub(o.sub);
+                if y & o.room == 0 {
+                    let base = gen.words.len();
+                    gen.words.extend_from_slice(row);
+                    gen.words[base + o.word] = y.wrapping_add(o.add);
+                    gen.hash.push(hash(&gen.words[base..]));
+                    gen.label.push(t as u16);
+                    continue;
+                }
+            }
+            let ops = &f.ops[f.op_start[t]..f.op_start[t + 1]];
+            if !ops.iter().all(|o| {
+                let x = row[o.word];
+                x & o.need == o.need && x & o.forbid == 0
+            }) {
+                continue;
+            }
+            let mut slow = false;
+            let mut enabled = true;
+            for c in &f.checks[f.check_start[t]..f.check_start[t + 1]] {
+                let v = (row[c.word] >> c.shift) & c.mask;
+                match c.cond {
+                    Cond::AtLeast(w) => {
+                        if v < w {
+                            enabled = false;
+                            break;
+                        }
+                    }
+                    Cond::Below(w) => {
+                        if v >= w {
+                            enabled = false;
+                            break;
+                        }
+                    }
+                    Cond::Room { sub, add, limit } => {
+                        if v.saturating_sub(sub) + add > limit {
+                            slow = true;
+                        }
+                    }
+                }
+            }
+            if !enabled {
+                continue;
+            }
+            let base = gen.words.len();
+            gen.words.extend_from_slice(row);
+            let new = &mut gen.words[base..];
+            for o in ops {
+                let x = new[o.word].wrapping_sub(o.sub);
+                slow |= x & o.room != 0;
+                new[o.word] = x.wrapping_add(o.add);
+            }
+            if slow {
+                match self.slow(t, row, new) {
+                    Slow::Fire => {}
+                    Slow::Disabled => {
+                        gen.words.truncate(base);
+                        continue;
+                    }
+                    Slow::Widen(p, v) => {
+                        gen.words.truncate(base);
+                        return Some(Event::Widen(p, v));
+                    }
+                    Slow::Stop(r) => {
+                        gen.words.truncate(base);
+                        return Some(Event::Stop(r));
+                    }
+                }
+            }
+            gen.hash.push(hash(&gen.words[base..]));
+            gen.label.push(t as u16);
+        }
+        None
+    }
+}
+
+/// Successors of a run of consecutive states (or of one popped state in DFS).
+#[derive(Default)]
+struct Gen {
+    /// The states expanded here: `first..first + ends.len()` (BFS), or `[first]`.
+    first: usize,
+    /// How many states to expand.
+    count: usize,
+    words: Vec<u64>,
+    hash: Vec<u64>,
+    label: Vec<u16>,
+    /// Cumulative successor count after each state.
+    ends: Vec<u32>,
+    event: Option<Event>,
+    /// Indices of the successors that hash to each shard, in order.
+    by_shard: Vec<Vec<u32>>,
+}
+
+impl Gen {
+    fn run_fixed<const W: usize>(&mut self, model: &Model<'_>, arena: &[u8]) {
+        let mut row = [0u64; W];
+        for s in self.first..self.first + self.count {
+            load(arena, &model.layout, s, &mut row);
+            if let Some(e) = model.successors(&row, self) {
+                self.event = Some(e);
+                break;
+            }
+            self.ends.push(self.hash.len() as u32);
+        }
+    }
+
+    fn clear(&mut self) {
+        self.words.clear();
+        self.hash.clear();
+        self.label.clear();
+        self.ends.clear();
+        self.event = None;
+    }
+
+    fn run(&mut self, model: &Model<'_>, arena: &[u8], row: &mut [u64], shard_bits: u32) {
+        self.clear();
+        // Rows of 1–3 words get code compiled for that width (copies and hashing
+        // unrolled); longer rows the general loop.
+        match row.len() {
+            1 => self.run_fixed::<1>(model, arena),
+            2 => self.run_fixed::<2>(model, arena),
+            3 => self.run_fixed::<3>(model, arena),
+            _ => {
+                for s in self.first..self.first + self.count {
+                    load(arena, &model.layout, s, row);
+                    if let Some(e) = model.successors(row, self) {
+                        self.event = Some(e);
+                        break;
+                    }
+                    self.ends.push(self.hash.len() as u32);
+                }
+            }
+        }
+        // (After a stop, only the successors of the states fully generated count.)
+        let n = self.ends.last().map_or(0, |&e| e as usize);
+        self.words.truncate(n * model.layout.words);
+        self.hash.truncate(n);
+        self.label.truncate(n);
+        self.by_shard.resize_with(1 << shard_bits, Vec::new);
+        self.by_shard.iter_mut().for_each(Vec::clear);
+        for (k, &h) in self.hash.iter().enumerate() {
+            self.by_shard[shard_of(h, shard_bits)].push(k as u32);
+        }
+    }
+}
+
+/// One slot of an inline-key table: the packed row (up to 12 bytes) and the state.
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(16))]
+struct Wide {
+    /// Row word 0.
+    key: u64,
+    /// Row word 1 (at most 32 bits) << 32 | state; the state u32::MAX marks empty.
+    rest: u64,
+}
+
+const EMPTY_WIDE: Wide = Wide {
+    key: 0,
+    rest: u64::MAX,
+};
+
+/// Rows of at most this many bytes are kept in the table slots themselves.
+const INLINE_ROW_BYTES: usize = 12;
+
+/// One shard of the open-addressing table (linear probing). Two slot kinds:
+/// - rows of ≤ 12 bytes: the slot holds the whole packed row and the state number
+///   (16 bytes), so a look-up reads one cache line and never the arena;
+/// - longer rows: the slot holds (32 hash bits << 32) | state (8 bytes), so most
+///   probes that miss are rejected without touching the arena, and growing the
+///   table needs no rehash of the markings.
+///
+/// During a batch a new marking is entered as `base + position` (its position among
+/// the batch's successors), rewritten to its state number at the start of the next
+/// batch.
+struct Shard {
+    inline: bool,
+    slots: Vec<u64>,
+    wide: Vec<Wide>,
+    mask: usize,
+    count: usize,
+    /// (slot, position) of the markings entered provisionally in the last batch.
+    inserted: Vec<(usize, u32)>,
+    /// (position, run, index in the run) of this batch's successors that hash to
+    /// this shard.
+    mine: Vec<(u32, u32, u32)>,
+    /// Lookup result per entry of `mine`: a state number < base, or base + the
+    /// position of the first successor with that marking in the batch.
+    results: Vec<u32>,
+}
+
+#[inline]
+fn wide_key(words: &[u64]) -> (u64, u64) {
+    (words[0], words.get(1).copied().unwrap_or(0) << 32)
+}
+
+impl Shard {
+    fn new(cap: usize, inline: bool) -> Shard {
+        let cap = cap.next_power_of_two().max(1024);
+        let mut sh = Shard {
+            inline,
+            slots: Vec::new(),
+            wide: Vec::new(),
+            mask: cap - 1,
+            count: 0,
+            inserted: Vec::new(),
+            mine: Vec::new(),
+            results: Vec::new(),
+        };
+        if inline {
+            sh.wide = vec![EMPTY_WIDE; cap];
+        } else {
+            sh.slots = vec![EMPTY_SLOT; cap];
+        }
+        sh
+    }
+
+    fn capacity(&self) -> usize {
+        self.mask + 1
+    }
+
+    /// Insert a state known to be absent (`words` its packed row, `h` its hash).
+    fn insert(&mut self, h: u64, words: &[u64], k: u32) {
+        if self.inline {
+            let (key, hi) = wide_key(words);
+            self.insert_wide(h, key, hi | u64::from(k));
+        } else {
+            self.insert_tag(tag_of(h), k);
+        }
+    }
+
+    fn insert_tag(&mut self, tag: u32, k: u32) {
+        let mut i = (tag as usize) & self.mask;
+        while self.slots[i] != EMPTY_SLOT {
+            i = (i + 1) & self.mask;
+        }
+        self.slots[i] = (u64::from(tag) << 32) | u64::from(k);
+        self.count += 1;
+    }
+
+    fn insert_wide(&mut self, h: u64, key: u64, rest: u64) {
+        let mut i = (h as usize) & self.mask;
+        while self.wide[i].rest as u32 != u32::MAX {
+            i = (i + 1) & self.mask;
+        }
+        self.wide[i] = Wide { key, rest };
+        self.count += 1;
+    }
+
+    fn grow_to(&mut self, cap: usize, nw: usize) {
+        let cap = cap.next_power_of_two();
+        self.mask = cap - 1;
+        self.count = 0;
+        if self.inline {
+            let old = std::mem::replace(&mut self.wide, vec![EMPTY_WIDE; cap]);
+            let mut w = [0u64; 2];
+            for s in old {
+                if s.rest as u32 != u32::MAX {
+                    w[0] = s.key;
+                    w[1] = s.rest >> 32;
+                    self.insert_wide(hash(&w[..nw]), s.key, s.rest);
+                }
+            }
+        } else {
+            let old = std::mem::replace(&mut self.slots, vec![EMPTY_SLOT; cap]);
+            for s in old {
+                if s != EMPTY_SLOT {
+                    self.insert_tag((s >> 32) as u32, (s & 0xFFFF_FFFF) as u32);
+                }
+            }
+        }
+    }
+
+    fn bytes(&self) -> usize {
+        self.slots.len() * 8 + self.wide.len() * 16
+    }
+}
+
+/// Successor positions: (chunk, index within the chunk) for a global position.
+struct Batch<'g> {
+    gens: &'g [Gen],
+    /// Global position of each chunk's first successor.
+    starts: Vec<usize>,
+}
+
+impl Batch<'_> {
+    #[inline]
+    fn locate(&self, pos: usize) -> (usize, usize) {
+        let c = self.starts.partition_point(|&s| s <= pos) - 1;
+        (c, pos - self.starts[c])
     }
 
     #[inline]
-    fn enabled(&self, cur: &[u32], t: usize) -> bool {
-        for &(p, w) in &self.inputs[t] {
-            if cur[p] < w {
-                return false;
-            }
-        }
-        for &(p, w) in &self.tests[t] {
-            if cur[p] < w {
-                return false;
-            }
-        }
-        for &(p, w) in &self.inhib[t] {
-            if cur[p] >= w {
-                return false;
-            }
-        }
-        true
+    fn local_row(&self, nw: usize, c: u32, k: u32) -> &[u64] {
+        let k = k as usize;
+        &self.gens[c as usize].words[k * nw..(k + 1) * nw]
+    }
+
+    #[inline]
+    fn row(&self, nw: usize, pos: usize) -> &[u64] {
+        let (c, k) = self.locate(pos);
+        &self.gens[c].words[k * nw..(k + 1) * nw]
     }
 }
 
-/// Open addressing, linear probing; a slot holds (32 hash bits << 32) | state, so most
-/// probes that miss are rejected without touching the arena, and growing the table
-/// needs no rehash of the markings.
-struct Table {
-    slots: Vec<u64>,
-    mask: usize,
+/// What phase B reads (shared by the shard threads).
+#[derive(Clone, Copy)]
+struct Lookup<'a> {
+    batch: &'a Batch<'a>,
+    /// State numbers of the last batch's successors (to rewrite provisional entries).
+    prev_final: &'a [u32],
+    /// States stored before this batch.
+    base: usize,
+    arena: &'a [u8],
+    layout: &'a Layout,
 }
 
-impl Table {
-    fn new(cap: usize) -> Table {
-        let cap = cap.next_power_of_two().max(1024);
-        Table {
-            slots: vec![EMPTY_SLOT; cap],
-            mask: cap - 1,
+#[inline]
+fn shard_of(h: u64, shard_bits: u32) -> usize {
+    if shard_bits == 0 {
+        0
+    } else {
+        (h >> (64 - shard_bits)) as usize
+    }
+}
+
+/// How far ahead (in look-ups) the slots and the stored rows are prefetched.
+const AHEAD_SLOT: usize = 64;
+const AHEAD_ROW: usize = 16;
+
+/// Phase B for one shard: rewrite last batch's provisional entries, grow if needed,
+/// look up this batch's successors of the shard (slots and rows prefetched ahead).
+fn resolve_shard(sh: &mut Shard, j: usize, cx: &Lookup<'_>) {
+    let Lookup {
+        batch,
+        prev_final,
+        base,
+        arena,
+        layout,
+    } = *cx;
+    for &(slot, pos) in &sh.inserted {
+        let v = u64::from(prev_final[pos as usize]);
+        if sh.inline {
+            let s = &mut sh.wide[slot];
+            s.rest = (s.rest & !0xFFFF_FFFF) | v;
+        } else {
+            let s = &mut sh.slots[slot];
+            *s = (*s & !0xFFFF_FFFF) | v;
         }
+    }
+    sh.inserted.clear();
+    sh.mine.clear();
+    sh.results.clear();
+    for (c, g) in batch.gens.iter().enumerate() {
+        let start = batch.starts[c] as u32;
+        sh.mine
+            .extend(g.by_shard[j].iter().map(|&k| (start + k, c as u32, k)));
+    }
+    let nw = layout.words;
+    let need = sh.count + sh.mine.len();
+    if need * 4 > sh.capacity() * 3 {
+        let mut cap = sh.capacity();
+        while need * 4 > cap * 3 {
+            cap *= 2;
+        }
+        sh.grow_to(cap, nw);
+    }
+    let hashes: Vec<u64> = sh
+        .mine
+        .iter()
+        .map(|&(_, c, k)| batch.gens[c as usize].hash[k as usize])
+        .collect();
+    let n = hashes.len();
+    let mask = sh.mask;
+    if sh.inline {
+        for k in 0..n {
+            if k + AHEAD_SLOT < n {
+                prefetch(&sh.wide[(hashes[k + AHEAD_SLOT] as usize) & mask]);
+            }
+            let (pos, c, kk) = sh.mine[k];
+            let (key, hi) = wide_key(batch.local_row(nw, c, kk));
+            let mut i = (hashes[k] as usize) & mask;
+            let res = loop {
+                let s = sh.wide[i];
+                if s.rest as u32 == u32::MAX {
+                    let v = (base + pos as usize) as u32;
+                    sh.wide[i] = Wide {
+                        key,
+                        rest: hi | u64::from(v),
+                    };
+                    sh.count += 1;
+                    sh.inserted.push((i, pos));
+                    break v;
+                }
+                if s.key == key && s.rest & !0xFFFF_FFFF == hi {
+                    break s.rest as u32;
+                }
+                i = (i + 1) & mask;
+            };
+            sh.results.push(res);
+        }
+        return;
+    }
+    for k in 0..n {
+        if k + AHEAD_SLOT < n {
+            prefetch(&sh.slots[(tag_of(hashes[k + AHEAD_SLOT]) as usize) & mask]);
+        }
+        if k + AHEAD_ROW < n {
+            let tag = tag_of(hashes[k + AHEAD_ROW]);
+            let slot = sh.slots[(tag as usize) & mask];
+            if slot != EMPTY_SLOT && (slot >> 32) as u32 == tag {
+                let v = (slot & 0xFFFF_FFFF) as usize;
+                if v < base {
+                    prefetch(&arena[v * layout.row_bytes]);
+                }
+            }
+        }
+        let tag = tag_of(hashes[k]);
+        let (pos, c, kk) = sh.mine[k];
+        let words = batch.local_row(nw, c, kk);
+        let mut i = (tag as usize) & mask;
+        let res = loop {
+            let slot = sh.slots[i];
+            if slot == EMPTY_SLOT {
+                let v = (base + pos as usize) as u32;
+                sh.slots[i] = (u64::from(tag) << 32) | u64::from(v);
+                sh.count += 1;
+                sh.inserted.push((i, pos));
+                break v;
+            }
+            if (slot >> 32) as u32 == tag {
+                let v = (slot & 0xFFFF_FFFF) as usize;
+                let same = if v < base {
+                    same_row(arena, layout, v, words)
+                } else {
+                    batch.row(nw, v - base) == words
+                };
+                if same {
+                    break v as u32;
+                }
+            }
+            i = (i + 1) & mask;
+        };
+        sh.results.push(res);
+    }
+}
+
+/// What phases A and B of a batch ended with.
+enum Expanded {
+    /// A count outgrows its field: widen, then generate the batch again.
+    Widen(usize, u32),
+    /// Looked up: the first `used` runs count; generation met this stop, if any.
+    Done {
+        used: usize,
+        stop: Option<StopReason>,
+    },
+    /// The batch could number more than 2³² − 2 markings.
+    Full,
+}
+
+/// Everything phases A and B need, apart from the mutable runs and shards.
+struct BatchInput<'a> {
+    model: &'a Model<'a>,
+    arena: &'a [u8],
+    prev_final: &'a [u32],
+    base: usize,
+    shard_bits: u32,
+}
+
+/// Phases A and B of one batch: all on the calling thread, or, with a pool, both
+/// inside one call into the pool (runs and shards are spread over its threads).
+fn expand_batch(
+    pool: Option<&rayon::ThreadPool>,
+    inp: &BatchInput<'_>,
+    gens: &mut [Gen],
+    rows: &mut [Vec<u64>],
+    shards: &mut [Shard],
+) -> Expanded {
+    let mut body = |par: bool| -> Expanded {
+        let nw = inp.model.layout.words;
+        let gen_one = |(gen, row): (&mut Gen, &mut Vec<u64>)| {
+            row.resize(nw, 0);
+            gen.run(inp.model, inp.arena, row, inp.shard_bits);
+        };
+        if par {
+            gens.par_iter_mut()
+                .zip(rows.par_iter_mut())
+                .for_each(gen_one);
+        } else {
+            gens.iter_mut().zip(rows.iter_mut()).for_each(gen_one);
+        }
+        // The first event decides: the runs before it are used, the rest dropped.
+        let mut used = gens.len();
+        let mut stop = None;
+        for (c, gen) in gens.iter_mut().enumerate() {
+            match gen.event.take() {
+                None => {}
+                Some(Event::Widen(p, v)) => return Expanded::Widen(p, v),
+                Some(Event::Stop(r)) => {
+                    stop = Some(r);
+                    used = c + 1;
+                    break;
+                }
+            }
+        }
+        let gens = &gens[..used];
+        let mut starts = Vec::with_capacity(used);
+        let mut total = 0usize;
+        for x in gens {
+            starts.push(total);
+            total += x.hash.len();
+        }
+        if inp.base + total >= MAX_STATES {
+            return Expanded::Full;
+        }
+        let batch = Batch { gens, starts };
+        let cx = Lookup {
+            batch: &batch,
+            prev_final: inp.prev_final,
+            base: inp.base,
+            arena: inp.arena,
+            layout: &inp.model.layout,
+        };
+        if par {
+            shards
+                .par_iter_mut()
+                .enumerate()
+                .for_each(|(j, sh)| resolve_shard(sh, j, &cx));
+        } else {
+            shards
+                .iter_mut()
+                .enumerate()
+                .for_each(|(j, sh)| resolve_shard(sh, j, &cx));
+        }
+        Expanded::Done { used, stop }
+    };
+    match pool {
+        Some(p) => p.install(|| body(true)),
+        None => body(false),
     }
 }
 
@@ -340,6 +1087,18 @@ pub fn explore(
 ) -> Result<ReachabilityGraph> {
     explore_from(net, &net.initial_marking(), limits, progress)
 }
+
+/// Successors per batch (phase A output) aimed at: enough look-ups in flight to hide
+/// memory latency, small enough for the batch to stay in the L2 cache.
+const BATCH_SUCCESSORS: usize = 8192;
+/// The same with a thread pool (fewer calls into the pool).
+const BATCH_SUCCESSORS_PARALLEL: usize = 32768;
+/// Runs of states and table shards per thread: more tasks than threads, so a thread
+/// that the machine's other load delays does not hold the batch up.
+const TASKS_PER_THREAD: usize = 4;
+/// Parallel phases only once the queue holds this many states (small graphs stay on
+/// the calling thread; no thread pool is built for them).
+const PARALLEL_FROM: usize = 4096;
 
 /// Explore from a given marking `m0`.
 pub fn explore_from(
@@ -359,12 +1118,38 @@ pub fn explore_from(
     let start = Instant::now();
     let np = net.places.len();
     let nt = net.transitions.len();
-    let comp = Compiled::new(net);
+    let dfs = limits.strategy == Strategy::Dfs;
+    let threads = if dfs {
+        1
+    } else if limits.threads == 0 {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    } else {
+        limits.threads
+    };
+    // Shards: a power of two, at least one per thread.
+    let shard_bits = if threads > 1 {
+        (threads * TASKS_PER_THREAD)
+            .next_power_of_two()
+            .trailing_zeros()
+            .min(8)
+    } else {
+        0
+    };
+    let n_shards = 1usize << shard_bits;
     let width: Vec<u32> = (0..np)
-        .map(|p| bits_for(m0[p].max(comp.cap[p].unwrap_or(1))))
+        .map(|p| bits_for(m0[p].max(net.places[p].capacity.unwrap_or(1))))
         .collect();
+    let change: Vec<Vec<(usize, i64)>> = net.transitions.iter().map(|t| t.change()).collect();
+    let layout = Layout::new(width);
+    let fast = Fast::new(net, &layout, &change);
+    let mut model = Model {
+        net,
+        change,
+        layout,
+        fast,
+    };
     let mut g = ReachabilityGraph {
-        layout: Layout::new(width),
+        layout: model.layout.clone(),
         arena: Vec::new(),
         states: 0,
         offsets: vec![0],
@@ -378,42 +1163,76 @@ pub fn explore_from(
         max_tokens: m0.to_vec(),
         frontier: Vec::new(),
     };
-    let mut table = Table::new(1 << 12);
-    let mut words = vec![0u64; g.layout.words];
-    g.layout.encode(m0, &mut words);
-    let mut bytes = vec![0u8; g.layout.words * 8];
-    to_bytes(&words, &mut bytes);
-    g.arena.extend_from_slice(&bytes[..g.layout.row_bytes]);
+    let inline = model.layout.row_bytes <= INLINE_ROW_BYTES;
+    let mut shards: Vec<Shard> = (0..n_shards).map(|_| Shard::new(1 << 12, inline)).collect();
+    let shard_of = |h: u64| shard_of(h, shard_bits);
+    let mut words = vec![0u64; model.layout.words];
+    model.layout.encode(m0, &mut words);
+    push_row(&mut g.arena, &model.layout, 0, &words);
     g.states = 1;
-    insert_slot(&mut table, tag_of(hash(&words)), 0);
+    let h0 = hash(&words);
+    shards[shard_of(h0)].insert(h0, &words, 0);
 
-    let dfs = limits.strategy == Strategy::Dfs;
     let mut stack: Vec<u32> = vec![0];
     let mut sources: Vec<u32> = Vec::new();
     let mut expanded_flag: Vec<bool> = if dfs { vec![false] } else { Vec::new() };
     let mut expanded = 0usize;
-    let mut cur = vec![0u32; np];
-    let mut row = vec![0u64; g.layout.words];
+    let mut next_check = 0usize;
     let mut next_report = 1usize << 16;
-    let mut succ_rows: Vec<u64> = Vec::new();
-    let mut succ: Vec<(u16, u32)> = Vec::new();
+    let runs = if threads > 1 {
+        threads * TASKS_PER_THREAD
+    } else {
+        1
+    };
+    let mut gens: Vec<Gen> = (0..runs).map(|_| Gen::default()).collect();
+    let mut rows: Vec<Vec<u64>> = vec![Vec::new(); runs];
+    let mut final_no: Vec<u32> = Vec::new();
+    let mut prev_final: Vec<u32> = Vec::new();
+    let mut pool: Option<rayon::ThreadPool> = None;
+    let mut pool_failed = threads == 1;
+    let mut out_degree = 8.0f64;
     'outer: loop {
-        // Pick the next state to expand.
-        let s = if dfs {
-            match stack.pop() {
-                Some(s) => s as usize,
-                None => break,
-            }
+        // The states of this batch.
+        if dfs {
+            let s = loop {
+                match stack.pop() {
+                    Some(s) if expanded_flag[s as usize] => continue,
+                    other => break other,
+                }
+            };
+            let Some(s) = s else { break };
+            gens[0].first = s as usize;
+            gens[0].count = 1;
         } else {
-            if expanded >= g.states {
+            let queued = g.states - expanded;
+            if queued == 0 {
                 break;
             }
-            expanded
-        };
-        if dfs && expanded_flag[s] {
-            continue;
+            if pool.is_none() && !pool_failed && queued >= PARALLEL_FROM {
+                match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
+                    Ok(p) => pool = Some(p),
+                    Err(_) => pool_failed = true,
+                }
+            }
+            let budget = if pool.is_some() {
+                BATCH_SUCCESSORS_PARALLEL
+            } else {
+                BATCH_SUCCESSORS
+            };
+            let want = ((budget as f64 / out_degree.max(1.0)) as usize).clamp(1, 1 << 16);
+            let take = queued.min(want);
+            let parts = if pool.is_some() { runs } else { 1 };
+            let per = take.div_ceil(parts);
+            let mut first = expanded;
+            for gen in gens.iter_mut() {
+                let c = per.min(expanded + take - first);
+                gen.first = first;
+                gen.count = c;
+                first += c;
+            }
         }
-        if expanded & 4095 == 0 {
+        if expanded >= next_check {
+            next_check = expanded + 4096;
             let secs = start.elapsed().as_secs_f64();
             if let Some(ms) = limits.max_seconds {
                 if secs > ms {
@@ -421,7 +1240,7 @@ pub fn explore_from(
                     break;
                 }
             }
-            let bytes_now = g.bytes() + table.slots.len() * 8;
+            let bytes_now = g.bytes() + shards.iter().map(Shard::bytes).sum::<usize>();
             if let Some(mb) = limits.max_bytes {
                 if bytes_now > mb {
                     g.stop(StopReason::MaxBytes(mb));
@@ -443,93 +1262,46 @@ pub fn explore_from(
                 }
             }
         }
-        let edge_mark = g.targets.len();
-        'restart: loop {
-            g.targets.truncate(edge_mark);
-            g.labels.truncate(edge_mark);
-            if dfs {
-                sources.truncate(edge_mark);
-            }
-            if row.len() != g.layout.words {
-                row = vec![0u64; g.layout.words];
-                words = vec![0u64; g.layout.words];
-                bytes = vec![0u8; g.layout.words * 8];
-            }
-            load(&g.arena, g.layout.row_bytes, s, &mut row);
-            for (p, c) in cur.iter_mut().enumerate() {
-                *c = g.layout.get(&row, p);
-            }
-            // Phase 1: every successor's packed row and hash tag; prefetch its slot.
-            succ_rows.clear();
-            succ.clear();
-            for t in 0..nt {
-                if !comp.enabled(&cur, t) {
-                    continue;
-                }
-                words.copy_from_slice(&row);
-                let mut ok = true;
-                for &(p, d) in &comp.change[t] {
-                    let nv = i64::from(cur[p]) + d;
-                    if let Some(c) = comp.cap[p] {
-                        if nv > i64::from(c) {
-                            ok = false;
-                            break;
-                        }
-                    }
-                    let Ok(nv) = u32::try_from(nv) else {
-                        g.stop(StopReason::Capacity(format!(
-                            "a token count of place {} exceeds {}",
-                            net.places[p].id,
-                            u32::MAX
-                        )));
-                        break 'outer;
-                    };
-                    if nv > g.layout.max(p) {
-                        g.widen(&mut table, p, nv);
-                        continue 'restart;
-                    }
-                    g.layout.set(&mut words, p, nv);
-                }
-                if !ok {
-                    continue;
-                }
-                let tag = tag_of(hash(&words));
-                prefetch(&table.slots[(tag as usize) & table.mask]);
-                succ_rows.extend_from_slice(&words);
-                succ.push((t as u16, tag));
-            }
-            // Phase 2: read each home slot (prefetched) and prefetch the marking it
-            // points at when the tag matches, so the arena reads overlap too.
-            let rb = g.layout.row_bytes;
-            for &(_, tag) in &succ {
-                let slot = table.slots[(tag as usize) & table.mask];
-                if slot != EMPTY_SLOT && (slot >> 32) as u32 == tag {
-                    let k = (slot & 0xFFFF_FFFF) as usize;
-                    prefetch(&g.arena[k * rb]);
+        // Phases A and B: generate the successors, look them up.
+        let (used, stop_after) = loop {
+            let inp = BatchInput {
+                model: &model,
+                arena: &g.arena,
+                prev_final: &prev_final,
+                base: g.states,
+                shard_bits,
+            };
+            match expand_batch(pool.as_ref(), &inp, &mut gens, &mut rows, &mut shards) {
+                Expanded::Widen(p, v) => model.widen(&mut g, &mut shards, shard_bits, p, v),
+                Expanded::Done { used, stop } => break (used, stop),
+                Expanded::Full => {
+                    g.stop(StopReason::Capacity("2^32 - 1 markings".into()));
+                    break 'outer;
                 }
             }
-            // Phase 3: look each successor up, insert the new ones, record the edges.
-            let nw = g.layout.words;
-            for (k_s, &(t, tag)) in succ.iter().enumerate() {
-                words.copy_from_slice(&succ_rows[k_s * nw..(k_s + 1) * nw]);
-                let rb = g.layout.row_bytes;
-                let mut i = (tag as usize) & table.mask;
-                let target = loop {
-                    let slot = table.slots[i];
-                    if slot == EMPTY_SLOT {
-                        break None;
-                    }
-                    if (slot >> 32) as u32 == tag {
-                        let k = (slot & 0xFFFF_FFFF) as u32;
-                        if same_row(&g.arena, rb, k as usize, &words) {
-                            break Some(k);
-                        }
-                    }
-                    i = (i + 1) & table.mask;
-                };
-                let target = match target {
-                    Some(k) => k,
-                    None => {
+        };
+        let base = g.states;
+        let gens_used = &gens[..used];
+        let total: usize = gens_used.iter().map(|x| x.hash.len()).sum();
+        // Phase C: number the new markings and write the edges, in order.
+        final_no.clear();
+        final_no.resize(total, 0);
+        let mut cursor = vec![0usize; n_shards];
+        let nw = model.layout.words;
+        let mut pos = 0usize;
+        for gen in gens_used {
+            let mut a = 0usize;
+            for (k_state, &end) in gen.ends.iter().enumerate() {
+                let s = gen.first + k_state;
+                let edge_mark = g.targets.len();
+                for k in a..end as usize {
+                    let h = gen.hash[k];
+                    let j = shard_of(h);
+                    let res = shards[j].results[cursor[j]] as usize;
+                    cursor[j] += 1;
+                    let target = if res < base {
+                        res as u32
+                    } else if res - base == pos {
                         if g.states >= limits.max_states {
                             g.stop(StopReason::MaxStates(limits.max_states));
                             g.targets.truncate(edge_mark);
@@ -539,51 +1311,54 @@ pub fn explore_from(
                             }
                             break 'outer;
                         }
-                        if g.states >= EMPTY as usize - 1 {
-                            g.stop(StopReason::Capacity("2^32 - 1 markings".into()));
-                            break 'outer;
-                        }
-                        let k = g.states as u32;
-                        table.slots[i] = (u64::from(tag) << 32) | u64::from(k);
-                        to_bytes(&words, &mut bytes);
-                        g.arena.extend_from_slice(&bytes[..rb]);
+                        let row = &gen.words[k * nw..(k + 1) * nw];
+                        push_row(&mut g.arena, &model.layout, g.states, row);
+                        let new = g.states as u32;
                         g.states += 1;
-                        // Only places that gained tokens can raise a maximum.
-                        for &(p, d) in &comp.change[usize::from(t)] {
-                            if d > 0 {
-                                let v = g.layout.get(&words, p);
-                                if v > g.max_tokens[p] {
-                                    g.max_tokens[p] = v;
-                                }
+                        let t = usize::from(gen.label[k]);
+                        let f = &model.fast;
+                        for &p in &f.gains[f.gain_start[t]..f.gain_start[t + 1]] {
+                            let v = model.layout.get(row, p);
+                            if v > g.max_tokens[p] {
+                                g.max_tokens[p] = v;
                             }
                         }
                         if dfs {
                             expanded_flag.push(false);
-                            stack.push(k);
+                            stack.push(new);
                         }
-                        if g.states * 4 > table.slots.len() * 3 {
-                            grow(&mut table);
-                        }
-                        k
+                        new
+                    } else {
+                        final_no[res - base]
+                    };
+                    final_no[pos] = target;
+                    pos += 1;
+                    if g.targets.len() >= u32::MAX as usize {
+                        g.stop(StopReason::Capacity("2^32 - 1 edges".into()));
+                        break 'outer;
                     }
-                };
-                if g.targets.len() >= u32::MAX as usize {
-                    g.stop(StopReason::Capacity("2^32 - 1 edges".into()));
-                    break 'outer;
+                    g.targets.push(target);
+                    g.labels.push(gen.label[k]);
+                    if dfs {
+                        sources.push(s as u32);
+                    }
                 }
-                g.targets.push(target);
-                g.labels.push(t);
+                a = end as usize;
+                expanded += 1;
                 if dfs {
-                    sources.push(s as u32);
+                    expanded_flag[s] = true;
+                } else {
+                    g.offsets.push(g.targets.len() as u32);
                 }
             }
-            break;
         }
-        expanded += 1;
-        if dfs {
-            expanded_flag[s] = true;
-        } else {
-            g.offsets.push(g.targets.len() as u32);
+        std::mem::swap(&mut final_no, &mut prev_final);
+        if expanded > 0 {
+            out_degree = g.targets.len() as f64 / expanded as f64;
+        }
+        if let Some(r) = stop_after {
+            g.stop(r);
+            break;
         }
     }
     if dfs {
@@ -593,6 +1368,7 @@ pub fn explore_from(
         g.frontier = (g.offsets.len() - 1..g.states).map(|i| i as u32).collect();
         g.offsets.resize(g.states + 1, last);
     }
+    g.layout = model.layout;
     g.seconds = start.elapsed().as_secs_f64();
     g.arena.shrink_to_fit();
     g.targets.shrink_to_fit();
@@ -600,20 +1376,43 @@ pub fn explore_from(
     Ok(g)
 }
 
-fn insert_slot(table: &mut Table, tag: u32, k: u32) {
-    let mut i = (tag as usize) & table.mask;
-    while table.slots[i] != EMPTY_SLOT {
-        i = (i + 1) & table.mask;
-    }
-    table.slots[i] = (u64::from(tag) << 32) | u64::from(k);
-}
-
-fn grow(table: &mut Table) {
-    let old = std::mem::take(&mut table.slots);
-    *table = Table::new(old.len() * 2);
-    for s in old {
-        if s != EMPTY_SLOT {
-            insert_slot(table, (s >> 32) as u32, (s & 0xFFFF_FFFF) as u32);
+impl Model<'_> {
+    /// Give place p more bits, re-pack every stored marking, recompile the
+    /// transitions and rebuild the table.
+    fn widen(
+        &mut self,
+        g: &mut ReachabilityGraph,
+        shards: &mut [Shard],
+        shard_bits: u32,
+        p: usize,
+        value: u32,
+    ) {
+        let mut width = self.layout.width.clone();
+        width[p] = (width[p] * 2).max(bits_for(value)).min(32);
+        let new = Layout::new(width);
+        let mut arena = Vec::with_capacity(g.states * new.row_bytes + 8);
+        let mut w = vec![0u64; self.layout.words];
+        let mut nw = vec![0u64; new.words];
+        let mut m = vec![0u32; g.places];
+        for k in 0..g.states {
+            load(&g.arena, &self.layout, k, &mut w);
+            for (q, v) in m.iter_mut().enumerate() {
+                *v = self.layout.get(&w, q);
+            }
+            new.encode(&m, &mut nw);
+            push_row(&mut arena, &new, k, &nw);
+        }
+        self.layout = new;
+        self.fast = Fast::new(self.net, &self.layout, &self.change);
+        g.arena = arena;
+        let inline = self.layout.row_bytes <= INLINE_ROW_BYTES;
+        for sh in shards.iter_mut() {
+            *sh = Shard::new(sh.capacity(), inline);
+        }
+        for k in 0..g.states {
+            load(&g.arena, &self.layout, k, &mut nw);
+            let h = hash(&nw);
+            shards[shard_of(h, shard_bits)].insert(h, &nw, k as u32);
         }
     }
 }
@@ -622,40 +1421,6 @@ impl ReachabilityGraph {
     fn stop(&mut self, why: StopReason) {
         self.complete = false;
         self.stopped_by = Some(why);
-    }
-
-    fn rehash(&mut self, table: &mut Table, cap: usize) {
-        *table = Table::new(cap);
-        let mut w = vec![0u64; self.layout.words];
-        for k in 0..self.states {
-            load(&self.arena, self.layout.row_bytes, k, &mut w);
-            insert_slot(table, tag_of(hash(&w)), k as u32);
-        }
-    }
-
-    /// Give place p more bits and re-pack every stored marking.
-    fn widen(&mut self, table: &mut Table, p: usize, value: u32) {
-        let mut width = self.layout.width.clone();
-        width[p] = (width[p] * 2).max(bits_for(value)).min(32);
-        let new = Layout::new(width);
-        let mut arena = Vec::with_capacity(self.states * new.row_bytes);
-        let mut w = vec![0u64; self.layout.words];
-        let mut nw = vec![0u64; new.words];
-        let mut nb = vec![0u8; new.words * 8];
-        let mut m = vec![0u32; self.places];
-        for k in 0..self.states {
-            load(&self.arena, self.layout.row_bytes, k, &mut w);
-            for (q, v) in m.iter_mut().enumerate() {
-                *v = self.layout.get(&w, q);
-            }
-            new.encode(&m, &mut nw);
-            to_bytes(&nw, &mut nb);
-            arena.extend_from_slice(&nb[..new.row_bytes]);
-        }
-        self.layout = new;
-        self.arena = arena;
-        let cap = table.slots.len();
-        self.rehash(table, cap);
     }
 
     fn sort_dfs_edges(&mut self, sources: &[u32], expanded: &[bool]) {
@@ -702,14 +1467,14 @@ impl ReachabilityGraph {
     /// Marking of state `i`.
     pub fn marking(&self, i: usize) -> Marking {
         let mut w = vec![0u64; self.layout.words];
-        load(&self.arena, self.layout.row_bytes, i, &mut w);
+        load(&self.arena, &self.layout, i, &mut w);
         (0..self.places).map(|p| self.layout.get(&w, p)).collect()
     }
 
     /// Write the marking of state `i` into `out` (no allocation).
     pub fn marking_into(&self, i: usize, words: &mut Vec<u64>, out: &mut [u32]) {
         words.resize(self.layout.words, 0);
-        load(&self.arena, self.layout.row_bytes, i, words);
+        load(&self.arena, &self.layout, i, words);
         for (p, v) in out.iter_mut().enumerate() {
             *v = self.layout.get(words, p);
         }

@@ -83,6 +83,7 @@ fn limits(
         max_seconds,
         max_bytes,
         strategy,
+        ..Limits::default()
     })
 }
 
