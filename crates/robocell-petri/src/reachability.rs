@@ -717,6 +717,10 @@ struct Shard {
     slots: Vec<u64>,
     wide: Vec<Wide>,
     mask: usize,
+    /// Bits of the hash that choose the shard (the top ones).
+    shard_bits: u32,
+    /// 64 − log2(capacity).
+    shift: u32,
     count: usize,
     /// (slot, position) of the markings entered provisionally in the last batch.
     inserted: Vec<(usize, u32)>,
@@ -734,13 +738,15 @@ fn wide_key(words: &[u64]) -> (u64, u64) {
 }
 
 impl Shard {
-    fn new(cap: usize, inline: bool) -> Shard {
+    fn new(cap: usize, inline: bool, shard_bits: u32) -> Shard {
         let cap = cap.next_power_of_two().max(1024);
         let mut sh = Shard {
             inline,
             slots: Vec::new(),
             wide: Vec::new(),
             mask: cap - 1,
+            shard_bits,
+            shift: 64 - cap.trailing_zeros(),
             count: 0,
             inserted: Vec::new(),
             mine: Vec::new(),
@@ -758,6 +764,13 @@ impl Shard {
         self.mask + 1
     }
 
+    /// Home slot of a hash: the bits below the shard bits (the top ones), so the
+    /// order of the entries survives a doubling and a tag alone gives its home.
+    #[inline]
+    fn home(&self, h: u64) -> usize {
+        ((h << self.shard_bits) >> self.shift) as usize
+    }
+
     /// Insert a state known to be absent (`words` its packed row, `h` its hash).
     fn insert(&mut self, h: u64, words: &[u64], k: u32) {
         if self.inline {
@@ -769,7 +782,7 @@ impl Shard {
     }
 
     fn insert_tag(&mut self, tag: u32, k: u32) {
-        let mut i = (tag as usize) & self.mask;
+        let mut i = self.home(u64::from(tag) << 32);
         while self.slots[i] != EMPTY_SLOT {
             i = (i + 1) & self.mask;
         }
@@ -778,7 +791,7 @@ impl Shard {
     }
 
     fn insert_wide(&mut self, h: u64, key: u64, rest: u64) {
-        let mut i = (h as usize) & self.mask;
+        let mut i = self.home(h);
         while self.wide[i].rest as u32 != u32::MAX {
             i = (i + 1) & self.mask;
         }
@@ -786,14 +799,28 @@ impl Shard {
         self.count += 1;
     }
 
+    /// Double (or more) the table. The old slots are read in order from an empty
+    /// one, so the entries arrive in the order of their new homes and the new table
+    /// is written front to back.
     fn grow_to(&mut self, cap: usize, nw: usize) {
         let cap = cap.next_power_of_two();
+        // (Tagged slots: the home comes from the 32 tag bits.)
+        let cap = if self.inline {
+            cap
+        } else {
+            cap.min(1usize << (32 - self.shard_bits))
+        };
         self.mask = cap - 1;
+        self.shift = 64 - cap.trailing_zeros();
         self.count = 0;
         if self.inline {
             let old = std::mem::replace(&mut self.wide, vec![EMPTY_WIDE; cap]);
+            let from = old
+                .iter()
+                .position(|s| s.rest as u32 == u32::MAX)
+                .unwrap_or(0);
             let mut w = [0u64; 2];
-            for s in old {
+            for s in old[from..].iter().chain(old[..from].iter()) {
                 if s.rest as u32 != u32::MAX {
                     w[0] = s.key;
                     w[1] = s.rest >> 32;
@@ -802,7 +829,8 @@ impl Shard {
             }
         } else {
             let old = std::mem::replace(&mut self.slots, vec![EMPTY_SLOT; cap]);
-            for s in old {
+            let from = old.iter().position(|&s| s == EMPTY_SLOT).unwrap_or(0);
+            for &s in old[from..].iter().chain(old[..from].iter()) {
                 if s != EMPTY_SLOT {
                     self.insert_tag((s >> 32) as u32, (s & 0xFFFF_FFFF) as u32);
                 }
@@ -874,8 +902,8 @@ fn resolve_shard(sh: &mut Shard, j: usize, cx: &Lookup<'_>) {
         batch,
         prev_final,
         base,
-        arena,
         layout,
+        ..
     } = *cx;
     for &(slot, pos) in &sh.inserted {
         let v = u64::from(prev_final[pos as usize]);
@@ -914,11 +942,11 @@ fn resolve_shard(sh: &mut Shard, j: usize, cx: &Lookup<'_>) {
     if sh.inline {
         for k in 0..n {
             if k + AHEAD_SLOT < n {
-                prefetch(&sh.wide[(hashes[k + AHEAD_SLOT] as usize) & mask]);
+                prefetch(&sh.wide[sh.home(hashes[k + AHEAD_SLOT])]);
             }
             let (pos, c, kk) = sh.mine[k];
             let (key, hi) = wide_key(batch.local_row(nw, c, kk));
-            let mut i = (hashes[k] as usize) & mask;
+            let mut i = sh.home(hashes[k]);
             let res = loop {
                 let s = sh.wide[i];
                 if s.rest as u32 == u32::MAX {
@@ -938,15 +966,31 @@ fn resolve_shard(sh: &mut Shard, j: usize, cx: &Lookup<'_>) {
             };
             sh.results.push(res);
         }
-        return;
+    } else {
+        resolve_tagged(sh, &hashes, cx);
     }
+}
+
+/// The look-ups of phase B with tagged slots (rows checked against the arena).
+fn resolve_tagged(sh: &mut Shard, hashes: &[u64], cx: &Lookup<'_>) {
+    let Lookup {
+        batch,
+        base,
+        arena,
+        layout,
+        ..
+    } = *cx;
+    let nw = layout.words;
+    let n = hashes.len();
+    let mask = sh.mask;
     for k in 0..n {
         if k + AHEAD_SLOT < n {
-            prefetch(&sh.slots[(tag_of(hashes[k + AHEAD_SLOT]) as usize) & mask]);
+            prefetch(&sh.slots[sh.home(hashes[k + AHEAD_SLOT])]);
         }
         if k + AHEAD_ROW < n {
-            let tag = tag_of(hashes[k + AHEAD_ROW]);
-            let slot = sh.slots[(tag as usize) & mask];
+            let h = hashes[k + AHEAD_ROW];
+            let tag = tag_of(h);
+            let slot = sh.slots[sh.home(h)];
             if slot != EMPTY_SLOT && (slot >> 32) as u32 == tag {
                 let v = (slot & 0xFFFF_FFFF) as usize;
                 if v < base {
@@ -957,7 +1001,7 @@ fn resolve_shard(sh: &mut Shard, j: usize, cx: &Lookup<'_>) {
         let tag = tag_of(hashes[k]);
         let (pos, c, kk) = sh.mine[k];
         let words = batch.local_row(nw, c, kk);
-        let mut i = (tag as usize) & mask;
+        let mut i = sh.home(hashes[k]);
         let res = loop {
             let slot = sh.slots[i];
             if slot == EMPTY_SLOT {
@@ -1049,7 +1093,13 @@ fn expand_batch(
             starts.push(total);
             total += x.hash.len();
         }
-        if inp.base + total >= MAX_STATES {
+        // (Tagged slots take their home from 32 hash bits: at most 2^32 slots.)
+        let room = if shards.first().is_some_and(|sh| sh.inline) {
+            MAX_STATES
+        } else {
+            3 << 30
+        };
+        if inp.base + total >= room {
             return Expanded::Full;
         }
         let batch = Batch { gens, starts };
@@ -1164,7 +1214,9 @@ pub fn explore_from(
         frontier: Vec::new(),
     };
     let inline = model.layout.row_bytes <= INLINE_ROW_BYTES;
-    let mut shards: Vec<Shard> = (0..n_shards).map(|_| Shard::new(1 << 12, inline)).collect();
+    let mut shards: Vec<Shard> = (0..n_shards)
+        .map(|_| Shard::new(1 << 12, inline, shard_bits))
+        .collect();
     let shard_of = |h: u64| shard_of(h, shard_bits);
     let mut words = vec![0u64; model.layout.words];
     model.layout.encode(m0, &mut words);
@@ -1286,6 +1338,8 @@ pub fn explore_from(
         // Phase C: number the new markings and write the edges, in order.
         final_no.clear();
         final_no.resize(total, 0);
+        g.targets.reserve(total);
+        g.labels.reserve(total);
         let mut cursor = vec![0usize; n_shards];
         let nw = model.layout.words;
         let mut pos = 0usize;
@@ -1294,7 +1348,12 @@ pub fn explore_from(
             for (k_state, &end) in gen.ends.iter().enumerate() {
                 let s = gen.first + k_state;
                 let edge_mark = g.targets.len();
-                for k in a..end as usize {
+                let end = end as usize;
+                if edge_mark + (end - a) > u32::MAX as usize {
+                    g.stop(StopReason::Capacity("2^32 - 1 edges".into()));
+                    break 'outer;
+                }
+                for k in a..end {
                     let h = gen.hash[k];
                     let j = shard_of(h);
                     let res = shards[j].results[cursor[j]] as usize;
@@ -1305,10 +1364,6 @@ pub fn explore_from(
                         if g.states >= limits.max_states {
                             g.stop(StopReason::MaxStates(limits.max_states));
                             g.targets.truncate(edge_mark);
-                            g.labels.truncate(edge_mark);
-                            if dfs {
-                                sources.truncate(edge_mark);
-                            }
                             break 'outer;
                         }
                         let row = &gen.words[k * nw..(k + 1) * nw];
@@ -1333,17 +1388,13 @@ pub fn explore_from(
                     };
                     final_no[pos] = target;
                     pos += 1;
-                    if g.targets.len() >= u32::MAX as usize {
-                        g.stop(StopReason::Capacity("2^32 - 1 edges".into()));
-                        break 'outer;
-                    }
                     g.targets.push(target);
-                    g.labels.push(gen.label[k]);
-                    if dfs {
-                        sources.push(s as u32);
-                    }
                 }
-                a = end as usize;
+                g.labels.extend_from_slice(&gen.label[a..end]);
+                if dfs {
+                    sources.resize(g.targets.len(), s as u32);
+                }
+                a = end;
                 expanded += 1;
                 if dfs {
                     expanded_flag[s] = true;
@@ -1407,7 +1458,7 @@ impl Model<'_> {
         g.arena = arena;
         let inline = self.layout.row_bytes <= INLINE_ROW_BYTES;
         for sh in shards.iter_mut() {
-            *sh = Shard::new(sh.capacity(), inline);
+            *sh = Shard::new(sh.capacity(), inline, shard_bits);
         }
         for k in 0..g.states {
             load(&g.arena, &self.layout, k, &mut nw);
