@@ -1,5 +1,6 @@
 //! Reachability-graph construction (markings and labelled edges kept) on dining
-//! philosophers N = 10..18 and k-machine cell nets. `cargo bench -p robocell-petri`.
+//! philosophers N = 10..18 and k-machine cell nets, sequential, and philosophers
+//! N = 14, 16 with two threads. `cargo bench -p robocell-petri`.
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -46,5 +47,23 @@ fn cells(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, philosophers, cells);
+fn two_threads(c: &mut Criterion) {
+    let mut g = c.benchmark_group("philosophers_2_threads");
+    g.sampling_mode(SamplingMode::Flat).sample_size(10);
+    let lim = Limits {
+        threads: 2,
+        ..Limits::default()
+    };
+    for n in [14usize, 16] {
+        let net = dining_philosophers(n).unwrap();
+        let states = explore(&net, &lim, &mut |_| true).unwrap().num_states();
+        g.throughput(Throughput::Elements(states as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(n), &net, |b, net| {
+            b.iter(|| explore(net, &lim, &mut |_| true).unwrap().num_states())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, philosophers, cells, two_threads);
 criterion_main!(benches);

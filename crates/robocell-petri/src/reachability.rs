@@ -54,10 +54,11 @@ pub struct Limits {
     pub max_bytes: Option<usize>,
     /// Search order.
     pub strategy: Strategy,
-    /// Worker threads of a breadth-first search: 1 = sequential, 0 = one per
-    /// available core (default). The graph, its state numbering included, is the
-    /// same for every value; small graphs never start a thread. Depth-first search
-    /// is always sequential.
+    /// Worker threads of a breadth-first search: 1 = sequential (default), 0 = one
+    /// per available core. The graph, its state numbering included, is the same for
+    /// every value; small graphs never start a thread; depth-first search is always
+    /// sequential. (On the 2-vCPU machine of docs/performance.md two threads were
+    /// slower than one: see there.)
     pub threads: usize,
 }
 
@@ -68,7 +69,7 @@ impl Default for Limits {
             max_seconds: None,
             max_bytes: None,
             strategy: Strategy::Bfs,
-            threads: 0,
+            threads: 1,
         }
     }
 }
@@ -1028,104 +1029,118 @@ fn resolve_tagged(sh: &mut Shard, hashes: &[u64], cx: &Lookup<'_>) {
     }
 }
 
-/// What phases A and B of a batch ended with.
-enum Expanded {
+/// What phase A of a batch ended with.
+enum Generated {
     /// A count outgrows its field: widen, then generate the batch again.
     Widen(usize, u32),
-    /// Looked up: the first `used` runs count; generation met this stop, if any.
+    /// The first `used` runs count; generation met this stop, if any.
     Done {
         used: usize,
         stop: Option<StopReason>,
     },
-    /// The batch could number more than 2³² − 2 markings.
-    Full,
 }
 
-/// Everything phases A and B need, apart from the mutable runs and shards.
-struct BatchInput<'a> {
-    model: &'a Model<'a>,
-    arena: &'a [u8],
-    prev_final: &'a [u32],
-    base: usize,
+/// Phase A: the successors of every run of states (spread over the pool's threads
+/// when `par`, which must then be called inside the pool).
+fn generate(
+    par: bool,
+    model: &Model<'_>,
+    arena: &[u8],
     shard_bits: u32,
-}
-
-/// Phases A and B of one batch: all on the calling thread, or, with a pool, both
-/// inside one call into the pool (runs and shards are spread over its threads).
-fn expand_batch(
-    pool: Option<&rayon::ThreadPool>,
-    inp: &BatchInput<'_>,
     gens: &mut [Gen],
     rows: &mut [Vec<u64>],
-    shards: &mut [Shard],
-) -> Expanded {
-    let mut body = |par: bool| -> Expanded {
-        let nw = inp.model.layout.words;
-        let gen_one = |(gen, row): (&mut Gen, &mut Vec<u64>)| {
-            row.resize(nw, 0);
-            gen.run(inp.model, inp.arena, row, inp.shard_bits);
-        };
-        if par {
-            gens.par_iter_mut()
-                .zip(rows.par_iter_mut())
-                .for_each(gen_one);
-        } else {
-            gens.iter_mut().zip(rows.iter_mut()).for_each(gen_one);
-        }
-        // The first event decides: the runs before it are used, the rest dropped.
-        let mut used = gens.len();
-        let mut stop = None;
-        for (c, gen) in gens.iter_mut().enumerate() {
-            match gen.event.take() {
-                None => {}
-                Some(Event::Widen(p, v)) => return Expanded::Widen(p, v),
-                Some(Event::Stop(r)) => {
-                    stop = Some(r);
-                    used = c + 1;
-                    break;
+) {
+    let nw = model.layout.words;
+    let gen_one = |(gen, row): (&mut Gen, &mut Vec<u64>)| {
+        row.resize(nw, 0);
+        gen.run(model, arena, row, shard_bits);
+    };
+    if par {
+        gens.par_iter_mut()
+            .zip(rows.par_iter_mut())
+            .for_each(gen_one);
+    } else {
+        gens.iter_mut().zip(rows.iter_mut()).for_each(gen_one);
+    }
+}
+
+/// The first event of phase A decides: the runs before it are used, the rest dropped.
+fn generated(gens: &mut [Gen]) -> Generated {
+    for (c, gen) in gens.iter_mut().enumerate() {
+        match gen.event.take() {
+            None => {}
+            Some(Event::Widen(p, v)) => return Generated::Widen(p, v),
+            Some(Event::Stop(r)) => {
+                return Generated::Done {
+                    used: c + 1,
+                    stop: Some(r),
                 }
             }
         }
-        let gens = &gens[..used];
-        let mut starts = Vec::with_capacity(used);
-        let mut total = 0usize;
-        for x in gens {
-            starts.push(total);
-            total += x.hash.len();
-        }
-        // (Tagged slots take their home from 32 hash bits: at most 2^32 slots.)
-        let room = if shards.first().is_some_and(|sh| sh.inline) {
-            MAX_STATES
-        } else {
-            3 << 30
-        };
-        if inp.base + total >= room {
-            return Expanded::Full;
-        }
-        let batch = Batch { gens, starts };
-        let cx = Lookup {
-            batch: &batch,
-            prev_final: inp.prev_final,
-            base: inp.base,
-            arena: inp.arena,
-            layout: &inp.model.layout,
-        };
-        if par {
-            shards
-                .par_iter_mut()
-                .enumerate()
-                .for_each(|(j, sh)| resolve_shard(sh, j, &cx));
-        } else {
-            shards
-                .iter_mut()
-                .enumerate()
-                .for_each(|(j, sh)| resolve_shard(sh, j, &cx));
-        }
-        Expanded::Done { used, stop }
+    }
+    Generated::Done {
+        used: gens.len(),
+        stop: None,
+    }
+}
+
+/// Phase B: look the successors of the runs up (shards spread over the pool's
+/// threads when `par`). False when the batch could number more than the table takes.
+fn lookup(
+    par: bool,
+    arena: &[u8],
+    layout: &Layout,
+    prev_final: &[u32],
+    base: usize,
+    gens: &[Gen],
+    shards: &mut [Shard],
+) -> bool {
+    let mut starts = Vec::with_capacity(gens.len());
+    let mut total = 0usize;
+    for x in gens {
+        starts.push(total);
+        total += x.hash.len();
+    }
+    // (Tagged slots take their home from 32 hash bits: at most 2^32 slots.)
+    let room = if shards.first().is_some_and(|sh| sh.inline) {
+        MAX_STATES
+    } else {
+        3 << 30
     };
-    match pool {
-        Some(p) => p.install(|| body(true)),
-        None => body(false),
+    if base + total >= room {
+        return false;
+    }
+    let batch = Batch { gens, starts };
+    let cx = Lookup {
+        batch: &batch,
+        prev_final,
+        base,
+        arena,
+        layout,
+    };
+    if par {
+        shards
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(j, sh)| resolve_shard(sh, j, &cx));
+    } else {
+        shards
+            .iter_mut()
+            .enumerate()
+            .for_each(|(j, sh)| resolve_shard(sh, j, &cx));
+    }
+    true
+}
+
+/// Split `take` states from `first` into the runs (the last ones may stay empty).
+fn assign(gens: &mut [Gen], first: usize, take: usize, parts: usize) {
+    let per = take.div_ceil(parts.max(1));
+    let mut at = first;
+    for gen in gens.iter_mut() {
+        let c = per.min(first + take - at);
+        gen.first = at;
+        gen.count = c;
+        at += c;
     }
 }
 
@@ -1136,6 +1151,16 @@ pub fn explore(
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Result<ReachabilityGraph> {
     explore_from(net, &net.initial_marking(), limits, progress)
+}
+
+/// States per batch, from the mean out-degree so far.
+fn batch_states(parallel: bool, out_degree: f64) -> usize {
+    let budget = if parallel {
+        BATCH_SUCCESSORS_PARALLEL
+    } else {
+        BATCH_SUCCESSORS
+    };
+    ((budget as f64 / out_degree.max(1.0)) as usize).clamp(1, 1 << 16)
 }
 
 /// Successors per batch (phase A output) aimed at: enough look-ups in flight to hide
@@ -1238,6 +1263,10 @@ pub fn explore_from(
     };
     let mut gens: Vec<Gen> = (0..runs).map(|_| Gen::default()).collect();
     let mut rows: Vec<Vec<u64>> = vec![Vec::new(); runs];
+    // The next batch, generated while this one is looked up (with a pool).
+    let mut gens_next: Vec<Gen> = (0..runs).map(|_| Gen::default()).collect();
+    let mut rows_next: Vec<Vec<u64>> = vec![Vec::new(); runs];
+    let mut ready = false;
     let mut final_no: Vec<u32> = Vec::new();
     let mut prev_final: Vec<u32> = Vec::new();
     let mut pool: Option<rayon::ThreadPool> = None;
@@ -1266,21 +1295,10 @@ pub fn explore_from(
                     Err(_) => pool_failed = true,
                 }
             }
-            let budget = if pool.is_some() {
-                BATCH_SUCCESSORS_PARALLEL
-            } else {
-                BATCH_SUCCESSORS
-            };
-            let want = ((budget as f64 / out_degree.max(1.0)) as usize).clamp(1, 1 << 16);
-            let take = queued.min(want);
-            let parts = if pool.is_some() { runs } else { 1 };
-            let per = take.div_ceil(parts);
-            let mut first = expanded;
-            for gen in gens.iter_mut() {
-                let c = per.min(expanded + take - first);
-                gen.first = first;
-                gen.count = c;
-                first += c;
+            if !ready {
+                let take = queued.min(batch_states(pool.is_some(), out_degree));
+                let parts = if pool.is_some() { runs } else { 1 };
+                assign(&mut gens, expanded, take, parts);
             }
         }
         if expanded >= next_check {
@@ -1314,27 +1332,62 @@ pub fn explore_from(
                 }
             }
         }
-        // Phases A and B: generate the successors, look them up.
+        // Phase A: generate the successors (unless done during the last batch).
         let (used, stop_after) = loop {
-            let inp = BatchInput {
-                model: &model,
-                arena: &g.arena,
-                prev_final: &prev_final,
-                base: g.states,
-                shard_bits,
-            };
-            match expand_batch(pool.as_ref(), &inp, &mut gens, &mut rows, &mut shards) {
-                Expanded::Widen(p, v) => model.widen(&mut g, &mut shards, shard_bits, p, v),
-                Expanded::Done { used, stop } => break (used, stop),
-                Expanded::Full => {
-                    g.stop(StopReason::Capacity("2^32 - 1 markings".into()));
-                    break 'outer;
+            if !ready {
+                let par = pool.is_some();
+                let (arena, m) = (&g.arena, &model);
+                let mut run = || generate(par, m, arena, shard_bits, &mut gens, &mut rows);
+                match pool.as_ref() {
+                    Some(p) => p.install(run),
+                    None => run(),
                 }
+            }
+            ready = false;
+            match generated(&mut gens) {
+                Generated::Widen(p, v) => model.widen(&mut g, &mut shards, shard_bits, p, v),
+                Generated::Done { used, stop } => break (used, stop),
             }
         };
         let base = g.states;
         let gens_used = &gens[..used];
         let total: usize = gens_used.iter().map(|x| x.hash.len()).sum();
+        // Phase B: look them up. With a pool, the next batch's phase A runs beside it
+        // (it only reads the stored rows, as phase B does): generation is arithmetic,
+        // look-ups wait on memory, so the two share the cores well.
+        let next = if pool.is_some() && stop_after.is_none() && used == gens.len() {
+            let start = expanded + gens.iter().map(|x| x.count).sum::<usize>();
+            let take = (g.states - start).min(batch_states(true, out_degree));
+            (take > 0).then_some((start, take))
+        } else {
+            None
+        };
+        let fits = {
+            let (arena, layout, prev) = (&g.arena, &model.layout, &prev_final);
+            let par = pool.is_some();
+            match (pool.as_ref(), next) {
+                (Some(p), Some((start, take))) => {
+                    assign(&mut gens_next, start, take, runs);
+                    let m = &model;
+                    let (gn, rn, sh) = (&mut gens_next, &mut rows_next, &mut shards);
+                    p.install(|| {
+                        rayon::join(
+                            || generate(true, m, arena, shard_bits, gn, rn),
+                            || lookup(true, arena, layout, prev, base, gens_used, sh),
+                        )
+                        .1
+                    })
+                }
+                (Some(p), None) => {
+                    p.install(|| lookup(par, arena, layout, prev, base, gens_used, &mut shards))
+                }
+                (None, _) => lookup(false, arena, layout, prev, base, gens_used, &mut shards),
+            }
+        };
+        if !fits {
+            g.stop(StopReason::Capacity("2^32 - 1 markings".into()));
+            break;
+        }
         // Phase C: number the new markings and write the edges, in order.
         final_no.clear();
         final_no.resize(total, 0);
@@ -1404,6 +1457,11 @@ pub fn explore_from(
             }
         }
         std::mem::swap(&mut final_no, &mut prev_final);
+        if next.is_some() {
+            std::mem::swap(&mut gens, &mut gens_next);
+            std::mem::swap(&mut rows, &mut rows_next);
+            ready = true;
+        }
         if expanded > 0 {
             out_degree = g.targets.len() as f64 / expanded as f64;
         }
