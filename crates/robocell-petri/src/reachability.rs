@@ -4,9 +4,10 @@
 //! Storage: every marking is bit-packed (each place gets the bits its largest count
 //! so far needs, widened — and the arena re-packed — when a count outgrows them; a
 //! safe net costs one bit per place; no field straddles a 64-bit word) and kept in
-//! one byte arena, `row_bytes` per marking. An open-addressing table of `u32` state
-//! numbers with 32 hash bits beside each, hashed on the packed row, finds duplicates.
-//! Edges are kept in compressed-sparse-row form: `u32` target plus `u16` transition
+//! one byte arena, `row_bytes` per marking. An open-addressing table hashed on the
+//! packed row finds duplicates: its slots hold the whole row and the `u32` state
+//! number when the row has at most 12 bytes, else 32 hash bits and the state number
+//! (the row is then compared in the arena). Edges are kept in compressed-sparse-row form: `u32` target plus `u16` transition
 //! label per edge and one `u32` offset per state.
 //!
 //! Speed: the transitions are compiled against the bit layout, so enabledness is a
@@ -17,11 +18,12 @@
 //! successors: (A) every successor row and its hash is generated, (B) the successors
 //! are looked up in the table with the slots and the stored rows prefetched well
 //! ahead, new ones entered provisionally, (C) in one pass in order, the new ones get
-//! their state numbers and the edges are written. With `threads` ≠ 1 phases A and B
-//! run on several cores (the table is split into shards by hash bits, one per
-//! thread); phase C is sequential, so the state numbering is exactly that of the
-//! sequential search, whatever the number of threads. Depth-first search expands
-//! one state per batch, sequentially.
+//! their state numbers and the edges are written. With `threads` ≠ 1 (once the
+//! queue is long) phases A and B run on a thread pool: A over runs of states, B over
+//! shards of the table (split by hash bits), and the next batch's phase A beside this
+//! batch's phase B. Phase C stays sequential, so the state numbering is exactly that
+//! of the sequential search, whatever the number of threads. Depth-first search
+//! expands one state per batch, sequentially.
 //!
 //! Exploration stops at `max_states`, `max_seconds`, `max_bytes` or when the progress
 //! callback returns `false`, and then reports `complete = false` with the limit.
