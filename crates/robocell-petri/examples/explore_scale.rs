@@ -23,25 +23,20 @@ fn run(net: &Net, threads: usize) -> ReachabilityGraph {
 
 fn row(label: &str, net: &Net, threads: usize) {
     let g = run(net, 1);
+    let (states, edges, seconds, bytes) = (g.num_states(), g.num_edges(), g.seconds, g.bytes());
+    // One graph alive at a time, so the peak memory is that of one exploration.
+    drop(g);
     let p = run(net, threads);
-    assert_eq!(
-        (g.num_states(), g.num_edges()),
-        (p.num_states(), p.num_edges())
-    );
-    let s = g.num_states() as f64;
-    let e = g.num_edges() as f64;
+    assert_eq!((states, edges), (p.num_states(), p.num_edges()));
+    let (s, e) = (states as f64, edges as f64);
     // Kept bytes: packed markings + one u32 edge offset per marking, 6 per edge.
-    let per_marking = (g.bytes() as f64 - 6.0 * e) / s;
+    let per_marking = (bytes as f64 - 6.0 * e) / s;
     println!(
-        "{label:<20} {:>10} states {:>11} edges {:>8.3} s {:>6.2} Mstates/s | {threads} threads {:>8.3} s ×{:.2} | {:>5.1} B/marking + {:.0} B/edge",
-        g.num_states(),
-        g.num_edges(),
-        g.seconds,
-        s / g.seconds / 1e6,
+        "{label:<20} {states:>10} states {edges:>11} edges {seconds:>8.3} s {:>6.2} Mstates/s | {threads} threads {:>8.3} s ×{:.2} | {per_marking:>5.1} B/marking + {:.0} B/edge",
+        s / seconds / 1e6,
         p.seconds,
-        g.seconds / p.seconds,
-        per_marking,
-        (g.bytes() as f64 - per_marking * s) / e,
+        seconds / p.seconds,
+        (bytes as f64 - per_marking * s) / e,
     );
 }
 

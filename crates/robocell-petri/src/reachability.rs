@@ -4,10 +4,9 @@
 //! Storage: every marking is bit-packed (each place gets the bits its largest count
 //! so far needs, widened — and the arena re-packed — when a count outgrows them; a
 //! safe net costs one bit per place; no field straddles a 64-bit word) and kept in
-//! one byte arena, `row_bytes` per marking. An open-addressing table hashed on the
-//! packed row finds duplicates: its slots hold the whole row and the `u32` state
-//! number when the row has at most 12 bytes, else 32 hash bits and the state number
-//! (the row is then compared in the arena). Edges are kept in compressed-sparse-row form: `u32` target plus `u16` transition
+//! one byte arena, `row_bytes` per marking. An open-addressing table of `u32` state
+//! numbers with 32 hash bits beside each, hashed on the packed row, finds duplicates.
+//! Edges are kept in compressed-sparse-row form: `u32` target plus `u16` transition
 //! label per edge and one `u32` offset per state.
 //!
 //! Speed: the transitions are compiled against the bit layout, so enabledness is a
@@ -687,38 +686,18 @@ impl Gen {
     }
 }
 
-/// One slot of an inline-key table: the packed row (up to 12 bytes) and the state.
-#[derive(Debug, Clone, Copy)]
-#[repr(C, align(16))]
-struct Wide {
-    /// Row word 0.
-    key: u64,
-    /// Row word 1 (at most 32 bits) << 32 | state; the state u32::MAX marks empty.
-    rest: u64,
-}
-
-const EMPTY_WIDE: Wide = Wide {
-    key: 0,
-    rest: u64::MAX,
-};
-
-/// Rows of at most this many bytes are kept in the table slots themselves.
-const INLINE_ROW_BYTES: usize = 12;
-
-/// One shard of the open-addressing table (linear probing). Two slot kinds:
-/// - rows of ≤ 12 bytes: the slot holds the whole packed row and the state number
-///   (16 bytes), so a look-up reads one cache line and never the arena;
-/// - longer rows: the slot holds (32 hash bits << 32) | state (8 bytes), so most
-///   probes that miss are rejected without touching the arena, and growing the
-///   table needs no rehash of the markings.
+/// One shard of the open-addressing table (linear probing). A slot holds
+/// (32 hash bits << 32) | state, so most probes that miss are rejected without
+/// touching the arena, and growing the table needs no rehash of the markings. (A
+/// slot holding the whole row instead, 16 bytes for rows up to 12 bytes, was tried:
+/// no faster, the arena rows a look-up checks are mostly recent ones, in cache, and
+/// the table twice the size.)
 ///
 /// During a batch a new marking is entered as `base + position` (its position among
 /// the batch's successors), rewritten to its state number at the start of the next
 /// batch.
 struct Shard {
-    inline: bool,
     slots: Vec<u64>,
-    wide: Vec<Wide>,
     mask: usize,
     /// Bits of the hash that choose the shard (the top ones).
     shard_bits: u32,
@@ -735,18 +714,11 @@ struct Shard {
     results: Vec<u32>,
 }
 
-#[inline]
-fn wide_key(words: &[u64]) -> (u64, u64) {
-    (words[0], words.get(1).copied().unwrap_or(0) << 32)
-}
-
 impl Shard {
-    fn new(cap: usize, inline: bool, shard_bits: u32) -> Shard {
+    fn new(cap: usize, shard_bits: u32) -> Shard {
         let cap = cap.next_power_of_two().max(1024);
-        let mut sh = Shard {
-            inline,
-            slots: Vec::new(),
-            wide: Vec::new(),
+        Shard {
+            slots: vec![EMPTY_SLOT; cap],
             mask: cap - 1,
             shard_bits,
             shift: 64 - cap.trailing_zeros(),
@@ -754,13 +726,7 @@ impl Shard {
             inserted: Vec::new(),
             mine: Vec::new(),
             results: Vec::new(),
-        };
-        if inline {
-            sh.wide = vec![EMPTY_WIDE; cap];
-        } else {
-            sh.slots = vec![EMPTY_SLOT; cap];
         }
-        sh
     }
 
     fn capacity(&self) -> usize {
@@ -774,14 +740,9 @@ impl Shard {
         ((h << self.shard_bits) >> self.shift) as usize
     }
 
-    /// Insert a state known to be absent (`words` its packed row, `h` its hash).
-    fn insert(&mut self, h: u64, words: &[u64], k: u32) {
-        if self.inline {
-            let (key, hi) = wide_key(words);
-            self.insert_wide(h, key, hi | u64::from(k));
-        } else {
-            self.insert_tag(tag_of(h), k);
-        }
+    /// Insert a state known to be absent (`h` the hash of its row).
+    fn insert(&mut self, h: u64, k: u32) {
+        self.insert_tag(tag_of(h), k);
     }
 
     fn insert_tag(&mut self, tag: u32, k: u32) {
@@ -793,56 +754,28 @@ impl Shard {
         self.count += 1;
     }
 
-    fn insert_wide(&mut self, h: u64, key: u64, rest: u64) {
-        let mut i = self.home(h);
-        while self.wide[i].rest as u32 != u32::MAX {
-            i = (i + 1) & self.mask;
-        }
-        self.wide[i] = Wide { key, rest };
-        self.count += 1;
-    }
-
     /// Double (or more) the table. The old slots are read in order from an empty
     /// one, so the entries arrive in the order of their new homes and the new table
     /// is written front to back.
-    fn grow_to(&mut self, cap: usize, nw: usize) {
-        let cap = cap.next_power_of_two();
-        // (Tagged slots: the home comes from the 32 tag bits.)
-        let cap = if self.inline {
-            cap
-        } else {
-            cap.min(1usize << (32 - self.shard_bits))
-        };
+    fn grow_to(&mut self, cap: usize) {
+        // (The home comes from the 32 tag bits: at most 2^32 slots in all.)
+        let cap = cap
+            .next_power_of_two()
+            .min(1usize << (32 - self.shard_bits));
         self.mask = cap - 1;
         self.shift = 64 - cap.trailing_zeros();
         self.count = 0;
-        if self.inline {
-            let old = std::mem::replace(&mut self.wide, vec![EMPTY_WIDE; cap]);
-            let from = old
-                .iter()
-                .position(|s| s.rest as u32 == u32::MAX)
-                .unwrap_or(0);
-            let mut w = [0u64; 2];
-            for s in old[from..].iter().chain(old[..from].iter()) {
-                if s.rest as u32 != u32::MAX {
-                    w[0] = s.key;
-                    w[1] = s.rest >> 32;
-                    self.insert_wide(hash(&w[..nw]), s.key, s.rest);
-                }
-            }
-        } else {
-            let old = std::mem::replace(&mut self.slots, vec![EMPTY_SLOT; cap]);
-            let from = old.iter().position(|&s| s == EMPTY_SLOT).unwrap_or(0);
-            for &s in old[from..].iter().chain(old[..from].iter()) {
-                if s != EMPTY_SLOT {
-                    self.insert_tag((s >> 32) as u32, (s & 0xFFFF_FFFF) as u32);
-                }
+        let old = std::mem::replace(&mut self.slots, vec![EMPTY_SLOT; cap]);
+        let from = old.iter().position(|&s| s == EMPTY_SLOT).unwrap_or(0);
+        for &s in old[from..].iter().chain(old[..from].iter()) {
+            if s != EMPTY_SLOT {
+                self.insert_tag((s >> 32) as u32, (s & 0xFFFF_FFFF) as u32);
             }
         }
     }
 
     fn bytes(&self) -> usize {
-        self.slots.len() * 8 + self.wide.len() * 16
+        self.slots.len() * 8
     }
 }
 
@@ -902,21 +835,12 @@ const AHEAD_ROW: usize = 16;
 /// look up this batch's successors of the shard (slots and rows prefetched ahead).
 fn resolve_shard(sh: &mut Shard, j: usize, cx: &Lookup<'_>) {
     let Lookup {
-        batch,
-        prev_final,
-        base,
-        layout,
-        ..
+        batch, prev_final, ..
     } = *cx;
     for &(slot, pos) in &sh.inserted {
         let v = u64::from(prev_final[pos as usize]);
-        if sh.inline {
-            let s = &mut sh.wide[slot];
-            s.rest = (s.rest & !0xFFFF_FFFF) | v;
-        } else {
-            let s = &mut sh.slots[slot];
-            *s = (*s & !0xFFFF_FFFF) | v;
-        }
+        let s = &mut sh.slots[slot];
+        *s = (*s & !0xFFFF_FFFF) | v;
     }
     sh.inserted.clear();
     sh.mine.clear();
@@ -926,56 +850,25 @@ fn resolve_shard(sh: &mut Shard, j: usize, cx: &Lookup<'_>) {
         sh.mine
             .extend(g.by_shard[j].iter().map(|&k| (start + k, c as u32, k)));
     }
-    let nw = layout.words;
     let need = sh.count + sh.mine.len();
     if need * 4 > sh.capacity() * 3 {
         let mut cap = sh.capacity();
         while need * 4 > cap * 3 {
             cap *= 2;
         }
-        sh.grow_to(cap, nw);
+        sh.grow_to(cap);
     }
     let hashes: Vec<u64> = sh
         .mine
         .iter()
         .map(|&(_, c, k)| batch.gens[c as usize].hash[k as usize])
         .collect();
-    let n = hashes.len();
-    let mask = sh.mask;
-    if sh.inline {
-        for k in 0..n {
-            if k + AHEAD_SLOT < n {
-                prefetch(&sh.wide[sh.home(hashes[k + AHEAD_SLOT])]);
-            }
-            let (pos, c, kk) = sh.mine[k];
-            let (key, hi) = wide_key(batch.local_row(nw, c, kk));
-            let mut i = sh.home(hashes[k]);
-            let res = loop {
-                let s = sh.wide[i];
-                if s.rest as u32 == u32::MAX {
-                    let v = (base + pos as usize) as u32;
-                    sh.wide[i] = Wide {
-                        key,
-                        rest: hi | u64::from(v),
-                    };
-                    sh.count += 1;
-                    sh.inserted.push((i, pos));
-                    break v;
-                }
-                if s.key == key && s.rest & !0xFFFF_FFFF == hi {
-                    break s.rest as u32;
-                }
-                i = (i + 1) & mask;
-            };
-            sh.results.push(res);
-        }
-    } else {
-        resolve_tagged(sh, &hashes, cx);
-    }
+    look_up(sh, &hashes, cx);
 }
 
-/// The look-ups of phase B with tagged slots (rows checked against the arena).
-fn resolve_tagged(sh: &mut Shard, hashes: &[u64], cx: &Lookup<'_>) {
+/// The look-ups of phase B (rows checked against the arena, or against the batch
+/// for markings entered in this batch).
+fn look_up(sh: &mut Shard, hashes: &[u64], cx: &Lookup<'_>) {
     let Lookup {
         batch,
         base,
@@ -1103,13 +996,8 @@ fn lookup(
         starts.push(total);
         total += x.hash.len();
     }
-    // (Tagged slots take their home from 32 hash bits: at most 2^32 slots.)
-    let room = if shards.first().is_some_and(|sh| sh.inline) {
-        MAX_STATES
-    } else {
-        3 << 30
-    };
-    if base + total >= room {
+    // (The slots take their home from 32 hash bits: at most 2^32 slots, ¾ full.)
+    if base + total >= MAX_STATES.min(3 << 30) {
         return false;
     }
     let batch = Batch { gens, starts };
@@ -1240,9 +1128,8 @@ pub fn explore_from(
         max_tokens: m0.to_vec(),
         frontier: Vec::new(),
     };
-    let inline = model.layout.row_bytes <= INLINE_ROW_BYTES;
     let mut shards: Vec<Shard> = (0..n_shards)
-        .map(|_| Shard::new(1 << 12, inline, shard_bits))
+        .map(|_| Shard::new(1 << 12, shard_bits))
         .collect();
     let shard_of = |h: u64| shard_of(h, shard_bits);
     let mut words = vec![0u64; model.layout.words];
@@ -1250,7 +1137,7 @@ pub fn explore_from(
     push_row(&mut g.arena, &model.layout, 0, &words);
     g.states = 1;
     let h0 = hash(&words);
-    shards[shard_of(h0)].insert(h0, &words, 0);
+    shards[shard_of(h0)].insert(h0, 0);
 
     let mut stack: Vec<u32> = vec![0];
     let mut sources: Vec<u32> = Vec::new();
@@ -1516,14 +1403,13 @@ impl Model<'_> {
         self.layout = new;
         self.fast = Fast::new(self.net, &self.layout, &self.change);
         g.arena = arena;
-        let inline = self.layout.row_bytes <= INLINE_ROW_BYTES;
         for sh in shards.iter_mut() {
-            *sh = Shard::new(sh.capacity(), inline, shard_bits);
+            *sh = Shard::new(sh.capacity(), shard_bits);
         }
         for k in 0..g.states {
             load(&g.arena, &self.layout, k, &mut nw);
             let h = hash(&nw);
-            shards[shard_of(h, shard_bits)].insert(h, &nw, k as u32);
+            shards[shard_of(h, shard_bits)].insert(h, k as u32);
         }
     }
 }

@@ -217,30 +217,29 @@ fn large_enough_for_the_parallel_phases() {
 }
 
 #[test]
-fn long_rows_use_the_tagged_table() {
-    // 121 and 160 places: rows longer than 12 bytes, checked against the arena.
+fn long_rows() {
+    // 121, 160 and 300 places: rows of 2, 3 and 5 words (the last one takes the
+    // general, not width-specialised, generation code).
     check(&mutex(60).unwrap(), usize::MAX, "mutex 60");
-    let mut b = NetBuilder::new("ring");
-    for i in 0..160 {
-        b.place(&format!("p{i}"), u32::from(i % 80 == 0)).unwrap();
+    for (n, tokens) in [(160, 2), (300, 1)] {
+        let mut b = NetBuilder::new("ring");
+        for i in 0..n {
+            b.place(&format!("p{i}"), u32::from(i % (n / tokens) == 0))
+                .unwrap();
+        }
+        for i in 0..n {
+            let (t, p, q) = (
+                format!("t{i}"),
+                format!("p{i}"),
+                format!("p{}", (i + 1) % n),
+            );
+            b.transition(&t, 1.0).unwrap();
+            b.arc(&p, &t, 1, ArcKind::Normal).unwrap();
+            b.arc(&t, &q, 1, ArcKind::Normal).unwrap();
+        }
+        let what = format!("ring of {n} places, {tokens} tokens");
+        check(&b.build().unwrap(), usize::MAX, &what);
     }
-    for i in 0..160 {
-        b.transition(&format!("t{i}"), 1.0).unwrap();
-        b.arc(&format!("p{i}"), &format!("t{i}"), 1, ArcKind::Normal)
-            .unwrap();
-        b.arc(
-            &format!("t{i}"),
-            &format!("p{}", (i + 1) % 160),
-            1,
-            ArcKind::Normal,
-        )
-        .unwrap();
-    }
-    check(
-        &b.build().unwrap(),
-        usize::MAX,
-        "ring of 160 places, 2 tokens",
-    );
 }
 
 /// Weights > 1, counts that outgrow their bits (the layout widens several times),
