@@ -126,3 +126,24 @@ def test_side_gripper_entry_is_chosen_among_the_loading_zone_sides():
     assert any(np.allclose(into, -np.array(v)) for v in ([1, 0, 0], [0, 0, 1]))
     note = next(n for n in plan.notes if n.startswith("L:"))
     assert "entry +X" in note and "entry +Z" in note
+
+
+def test_points_are_given_in_the_equipment_and_robot_frames():
+    """result.json gives every characteristic point in its equipment's frame (A_H/A_K are
+    the file's `point`, A_Y/A_П that plus the safe distance along the removal direction)
+    and in the robot's base frame."""
+    from robocell.cell.run import plan_cell
+
+    res = plan_cell(CELLS / "two_machine_cell.yaml")
+    d = res.to_dict()
+    eq = {e.id: e for e in res.loaded.cell.equipment}
+    base = res.plan.robot.base
+    for m in d["moves"]:
+        for p in m["points"]:
+            e = eq[p["equipment"]]
+            local = np.asarray(e.point) * 1e-3  # file in mm
+            if p["name"] in ("A_Y", "A_П", "A_P"):
+                local = local + np.array([0, 0, e.safe_distance * 1e-3])  # removal +Z here
+            assert np.allclose(p["xyz_equipment"], local, atol=1e-9), (m["index"], p["name"])
+            xyz_robot = np.linalg.inv(base) @ np.append(p["xyz"], 1)
+            assert np.allclose(p["xyz_robot"], xyz_robot[:3], atol=1e-12)

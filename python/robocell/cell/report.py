@@ -466,9 +466,16 @@ def _moves(r: Mapping[str, Any]) -> str:
         out.append(f"<p>Total moving time {_num(total, 3)} s.</p>")
         n = _n_joints(r)
         names, pris = _joint_meta(r, n)
-        head = ["#", "point", "equipment", "x [mm]", "y [mm]", "z [mm]"] + [
-            f"{_e(names[j])} [{'mm' if pris[j] else 'deg'}]" for j in range(n)
-        ]
+        head = [
+            "#",
+            "point",
+            "equipment",
+            "x [mm]",
+            "y [mm]",
+            "z [mm]",
+            "in equipment frame",
+            "in robot frame",
+        ] + [f"{_e(names[j])} [{'mm' if pris[j] else 'deg'}]" for j in range(n)]
         prow = []
         for m in moves:
             for p in (_dict(x) for x in _list(m.get("points"))):
@@ -483,18 +490,24 @@ def _moves(r: Mapping[str, Any]) -> str:
                         _e(p.get("equipment") or "—"),
                     ]
                     + [_num(c, 2, 1000.0) for c in xyz[:3]]
+                    + [_xyz_mm(p.get("xyz_equipment")), _xyz_mm(p.get("xyz_robot"))]
                     + [
                         _num(q[j], 2, 1000.0 if pris[j] else 180.0 / math.pi) if j < len(q) else "—"
                         for j in range(n)
                     ]
                 )
         if prow:
-            out.append("<h3>Characteristic points (cell frame) and joint values</h3>")
+            out.append(
+                "<h3>Characteristic points (cell frame; also in the equipment's and the robot's frame) "
+                "and joint values</h3>"
+            )
             out.append(
                 "<p>A<sub>Н</sub> start, A<sub>У</sub> departure, A<sub>П</sub> approach, "
                 "A<sub>К</sub> end (§15).</p>"
             )
-            out.append(_table(head, prow, numeric=[True, False, False] + [True] * (3 + n)))
+            out.append(
+                _table(head, prow, numeric=[True, False, False] + [True] * 3 + [False] * 2 + [True] * n)
+            )
     if ops:
         orow = [
             [

@@ -227,7 +227,7 @@ def result_dict(r: CellResult) -> dict[str, Any]:
             "robot": robot.name,
         },
         "layout": _layout(r),
-        "moves": [_move(pm, plan) for pm in plan.moves],
+        "moves": [_move(pm, plan, _equipment_frames(lc)) for pm in plan.moves],
         "joint_names": robot.joint_names,
         "prismatic": robot.prismatic,
         "operations": [
@@ -297,7 +297,17 @@ def _footprint(b: Box) -> dict[str, Any]:
     }
 
 
-def _move(pm: Any, plan: CellPlan) -> dict[str, Any]:
+def _equipment_frames(lc: LoadedCell) -> dict[str, Any]:
+    """Equipment id → its frame in the cell frame (4, 4), SI."""
+    return {e.id: frame_pose(e.frame, lc.cell.units) for e in lc.cell.equipment}
+
+
+def _in_frame(frame: Any, xyz: Any) -> list[float]:
+    """A cell-frame point expressed in ``frame`` (4, 4)."""
+    return _list(frame[:3, :3].T @ (np.asarray(xyz) - frame[:3, 3]))
+
+
+def _move(pm: Any, plan: CellPlan, frames: dict[str, Any]) -> dict[str, Any]:
     v = pm.chosen
     samples = {}
     if v is not None:
@@ -323,6 +333,11 @@ def _move(pm: Any, plan: CellPlan) -> dict[str, Any]:
                 "name": p.name,
                 "equipment": p.equipment,
                 "xyz": _list(p.pose[:3, 3]),
+                # the same point in its equipment's frame and in the robot's base frame
+                "xyz_equipment": _in_frame(frames[p.equipment], p.pose[:3, 3])
+                if p.equipment in frames
+                else None,
+                "xyz_robot": _in_frame(plan.robot.base, p.pose[:3, 3]),
                 "q": _list(p.q),
                 "fk_error": p.error,
             }
