@@ -129,7 +129,7 @@ def test_a_slower_downstream_station_sets_the_pace():
 
 def test_robots_never_share_a_transfer_zone(two_robots):
     ln = two_robots.net
-    assert ln.zone_invariants() == {"T1": True}
+    assert ln.zone_invariants == {"T1": True}
     mk = ln.cell_net.net.reachability().markings()
     assert ln.exclusive(mk) == {"T1": True}
     ids = ln.cell_net.net.place_ids

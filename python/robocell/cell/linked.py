@@ -18,7 +18,7 @@ has a part for station k+1. In the cell's net it becomes two modules (§11 modul
   that puts, on T_holds for the one that takes), its move out of T gives it back. So a
   robot waits at its previous station, not inside the other's reach, and
   ``T_zone`` + the robot places inside the zone is a P-invariant of value 1 — mutual
-  exclusion proved from the structure (:meth:`LinkedNet.zone_invariants`).
+  exclusion proved from the structure (:attr:`LinkedNet.zone_invariants`).
 
 **Time.** The zone place has two input and two output transitions, so the net is not a
 timed event graph: its cycle time is the period of the earliest-firing simulation's
@@ -35,6 +35,7 @@ import re
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -82,6 +83,7 @@ class LinkedNet:
     #: The robot places of the whole net that are inside each transfer position's zone.
     in_zone: dict[str, list[str]] = field(default_factory=dict)
 
+    @cached_property
     def zone_invariants(self) -> dict[str, bool]:
         """For each transfer position, whether ``T_zone`` + the robot places inside its zone
         is a P-invariant of value 1 (C·y = 0, y·μ0 = 1): then on every reachable marking at
@@ -484,7 +486,7 @@ def verify_linked(ln: LinkedNet, max_states: int = 1_000_000) -> Verification:
     cn = ln.cell_net
     ver = verify(cn.cell, cn.cycle, net=cn, max_states=max_states)
     invs, msgs = list(ver.p_invariants), list(ver.messages)
-    for t, ok in ln.zone_invariants().items():
+    for t, ok in ln.zone_invariants.items():
         if ok:
             invs.append(_invariant_words(cn, {p: 1 for p in [f"{t}_zone", *ln.in_zone[t]]}, 1))
             msgs.append(f"the robots never share the zone of {t} (P-invariant {t}_zone + robots in it = 1)")
@@ -519,7 +521,7 @@ class LinkedResult:
     @property
     def exclusive_zones(self) -> dict[str, bool]:
         """Transfer position → the robots never share its zone (proved by a P-invariant)."""
-        return self.net.zone_invariants()
+        return self.net.zone_invariants
 
     @property
     def scene(self) -> str:
