@@ -378,3 +378,18 @@ def test_interval_delays_bound_cycle_time() -> None:
     assert lo.simulated == pytest.approx(14.0) and hi.simulated == pytest.approx(20.0)
     with pytest.raises(InputError, match="delays"):
         net.cycle_time(delays="average")
+
+
+def test_threads_give_the_same_graph():
+    """Two worker threads explore the same graph, numbering included (the explorer's
+    parallel phases keep the sequential discovery order; threads start once 4 096
+    states are queued, so a 39 202-marking net uses them)."""
+    net = Net.classic("philosophers", 12)
+    one = net.reachability(threads=1)
+    two = net.reachability(threads=2)
+    assert (one.num_states, one.num_edges) == (two.num_states, two.num_edges) == (39_202, 304_104)
+    for i in (0, 1, 4_096, 20_000, 39_201):
+        assert np.array_equal(one.marking(i), two.marking(i))
+        assert one.successors(i) == two.successors(i)
+    with pytest.raises((OverflowError, ValueError, TypeError)):
+        net.reachability(threads=-1)

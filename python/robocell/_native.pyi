@@ -261,6 +261,7 @@ class PetriNet:
         max_bytes: int | None = None,
         strategy: str = "bfs",
         progress: _PetriCallable[[dict[str, float]], object] | None = None,
+        threads: int = 1,
     ) -> PetriGraph: ...
     def analyze(
         self,
@@ -269,6 +270,7 @@ class PetriNet:
         max_bytes: int | None = None,
         strategy: str = "bfs",
         progress: _PetriCallable[[dict[str, float]], object] | None = None,
+        threads: int = 1,
     ) -> tuple[PetriGraph, str]: ...
     def p_invariants(self) -> list[list[int]]: ...
     def t_invariants(self) -> list[list[int]]: ...

@@ -60,6 +60,7 @@ fn limits(
     max_seconds: Option<f64>,
     max_bytes: Option<usize>,
     strategy: &str,
+    threads: usize,
 ) -> PyResult<Limits> {
     let strategy = match strategy {
         "bfs" => Strategy::Bfs,
@@ -83,7 +84,7 @@ fn limits(
         max_seconds,
         max_bytes,
         strategy,
-        ..Limits::default()
+        threads,
     })
 }
 
@@ -237,7 +238,8 @@ impl PetriNet {
     }
 
     /// Explore the reachability graph.
-    #[pyo3(signature = (max_states = 10_000_000, max_seconds = None, max_bytes = None, strategy = "bfs", progress = None))]
+    #[pyo3(signature = (max_states = 10_000_000, max_seconds = None, max_bytes = None, strategy = "bfs", progress = None, threads = 1))]
+    #[allow(clippy::too_many_arguments)] // the Python keyword arguments of the explorer's bounds
     fn reachability(
         &self,
         py: Python<'_>,
@@ -246,8 +248,9 @@ impl PetriNet {
         max_bytes: Option<usize>,
         strategy: &str,
         progress: Option<Bound<'_, PyAny>>,
+        threads: usize,
     ) -> PyResult<PetriGraph> {
-        let lim = limits(max_states, max_seconds, max_bytes, strategy)?;
+        let lim = limits(max_states, max_seconds, max_bytes, strategy, threads)?;
         let (g, _) = run_explore(py, &self.net, &lim, progress.as_ref(), false)?;
         Ok(PetriGraph {
             net: self.net.clone(),
@@ -256,7 +259,8 @@ impl PetriNet {
     }
 
     /// Reachability graph plus the full analysis report (JSON text).
-    #[pyo3(signature = (max_states = 10_000_000, max_seconds = None, max_bytes = None, strategy = "bfs", progress = None))]
+    #[pyo3(signature = (max_states = 10_000_000, max_seconds = None, max_bytes = None, strategy = "bfs", progress = None, threads = 1))]
+    #[allow(clippy::too_many_arguments)] // the Python keyword arguments of the explorer's bounds
     fn analyze(
         &self,
         py: Python<'_>,
@@ -265,8 +269,9 @@ impl PetriNet {
         max_bytes: Option<usize>,
         strategy: &str,
         progress: Option<Bound<'_, PyAny>>,
+        threads: usize,
     ) -> PyResult<(PetriGraph, String)> {
-        let lim = limits(max_states, max_seconds, max_bytes, strategy)?;
+        let lim = limits(max_states, max_seconds, max_bytes, strategy, threads)?;
         let (g, v) = run_explore(py, &self.net, &lim, progress.as_ref(), true)?;
         Ok((
             PetriGraph {
@@ -506,7 +511,7 @@ fn petri_isomorphic(
     max_states: usize,
     budget: usize,
 ) -> PyResult<Option<String>> {
-    let lim = limits(max_states, None, None, "bfs")?;
+    let lim = limits(max_states, None, None, "bfs", 1)?;
     let (ga, _) = run_explore(py, &a.net, &lim, None, false)?;
     let (gb, _) = run_explore(py, &b.net, &lim, None, false)?;
     let iso = petri::isomorphism::isomorphic(&a.net, &ga, &b.net, &gb, budget).map_err(to_py)?;

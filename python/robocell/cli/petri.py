@@ -26,6 +26,9 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     a.add_argument("--max-seconds", type=float, metavar="S", help="stop after S seconds")
     a.add_argument("--max-bytes", type=int, metavar="B", help="stop after B bytes of graph storage")
     a.add_argument("--strategy", choices=["bfs", "dfs"], default="bfs")
+    a.add_argument(
+        "--threads", type=int, default=1, metavar="K", help="BFS worker threads (0: one per core; same graph)"
+    )
     a.add_argument("--progress", action="store_true", help="show progress on stderr during long runs")
     a.set_defaults(func=analyze)
 
@@ -65,12 +68,15 @@ def analyze(args: argparse.Namespace) -> int:
     net = Net.load(args.net)
     if args.max_states < 1:
         raise InputError("--max-states must be ≥ 1")
+    if args.threads < 0:
+        raise InputError("--threads must be ≥ 0 (0: one per core)")
     kw: dict[str, Any] = dict(
         max_states=args.max_states,
         max_seconds=args.max_seconds,
         max_bytes=args.max_bytes,
         strategy=args.strategy,
         progress=_progress if args.progress else None,
+        threads=args.threads,
     )
     res = net.analyze(**kw)
     if args.progress:

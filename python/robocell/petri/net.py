@@ -337,14 +337,17 @@ class Net:
         max_bytes: int | None = None,
         strategy: str = "bfs",
         progress: Progress | None = None,
+        threads: int = 1,
     ) -> ReachabilityGraph:
         """Explore the reachability graph from μ0 (``strategy`` "bfs" or "dfs").
 
         Stops at ``max_states`` markings, ``max_seconds`` s or ``max_bytes`` of storage,
         or when ``progress`` (called with a dict of states, edges, seconds, bytes about
         every 65 536 states) returns ``False``; then ``complete`` is ``False`` and
-        ``stopped_by`` names the bound."""
-        g = self._n.reachability(max_states, max_seconds, max_bytes, strategy, progress)
+        ``stopped_by`` names the bound. ``threads``: worker threads of a breadth-first
+        search (1 sequential, 0 one per core); the graph and its numbering are the same
+        for any value (docs/performance.md: on a 2-vCPU VM two were not faster)."""
+        g = self._n.reachability(max_states, max_seconds, max_bytes, strategy, progress, threads)
         return ReachabilityGraph(self, g)
 
     def analyze(
@@ -354,10 +357,12 @@ class Net:
         max_bytes: int | None = None,
         strategy: str = "bfs",
         progress: Progress | None = None,
+        threads: int = 1,
     ) -> Analysis:
         """Reachability graph, properties with witnesses, bounds (from coverability when
-        the graph is incomplete) and invariants in one report."""
-        _, text = self._n.analyze(max_states, max_seconds, max_bytes, strategy, progress)
+        the graph is incomplete) and invariants in one report (``threads`` as in
+        :meth:`reachability`)."""
+        _, text = self._n.analyze(max_states, max_seconds, max_bytes, strategy, progress, threads)
         r = json.loads(text)
         return _analysis(r)
 
