@@ -61,6 +61,7 @@ from robocell.cell.timing import (
     _circuits,
     gantt_segments,
     machine_times,
+    periodic_window,
     robot_time,
 )
 from robocell.errors import InputError, LimitError
@@ -368,24 +369,16 @@ def time_linked(
             "the cell has no periodic regime: "
             + ("its net deadlocks" if run.deadlocked else f"none within {max_firings} firings")
         )
-    per = run.periodic
-    first = ln.stations[0].robot_id
-    step0 = f"{first}.{ln.station_nets[0].transitions_of_step(0)[0]}"
-    t_sim = per.period / max(1, per.firings.get(step0, 1))
-    eg = cn.event_graph()
-    warnings: list[str] = []
-    if eg.is_marked_graph:
-        t_cycle, method = eg.cycle_time(max_firings).cycle_time, "max-plus"
-        if abs(t_cycle - t_sim) > 1e-9 * max(1.0, t_cycle):
-            warnings.append(f"max-plus cycle time {t_cycle:.6g} s differs from the simulated {t_sim:.6g} s")
-    else:
-        t_cycle, method = t_sim, "simulation"
-    need = math.ceil((n_show + 1) * t_sim / per.period) + 2
-    trace = cn.net.simulate_timed(per.start + per.period * need, max_firings, False).trace
-    starts = [f.start for f in trace if f.transition == step0 and f.start >= per.start - 1e-12]
-    if len(starts) < n_show + 1:
-        raise LimitError("the simulation did not reach the cycles to show; raise max_firings")
-    t0, t1 = starts[0], starts[n_show]
+    step0 = f"{ln.stations[0].robot_id}.{ln.station_nets[0].transitions_of_step(0)[0]}"
+    w = periodic_window(cn, run.periodic, step0, n_show, max_firings)
+    t_cycle, method, t_sim, trace, (t0, t1), warnings = (
+        w.cycle_time,
+        w.method,
+        w.cycle_time_simulated,
+        w.trace,
+        w.window,
+        w.warnings,
+    )
     robots: dict[str, RobotTime] = {}
     machines: dict[str, MachineTime] = {}
     own: dict[str, float] = {}

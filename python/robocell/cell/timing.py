@@ -234,29 +234,16 @@ def time_cycle(
             )
         )
         raise LimitError(f"the {cycle.scene} cycle has no periodic regime: {why}")
-    per = run.periodic
     step0 = cn.transitions_of_step(0)[0]
-    warnings: list[str] = []
-    # cycles per period: firings of step 0's transition in one period
-    cycles_per_period = max(1, per.firings.get(step0, 1))
-    t_sim = per.period / cycles_per_period
-    eg = cn.event_graph()
-    if eg.is_marked_graph:
-        ct = eg.cycle_time(max_firings)
-        t_cycle, method = ct.cycle_time, ct.method
-        if not _close(t_cycle, t_sim):
-            warnings.append(f"max-plus cycle time {t_cycle:.6g} s differs from the simulated {t_sim:.6g} s")
-    else:
-        t_cycle, method = t_sim, "simulation"
-
-    # Gantt window: n_show cycles from a firing of step 0 in the periodic regime.
-    need = math.ceil((n_show + 1) * t_sim / per.period) + 2
-    horizon = per.start + per.period * need
-    trace = cn.net.simulate_timed(horizon, max_firings, False).trace
-    starts = [f.start for f in trace if f.transition == step0 and f.start >= per.start - 1e-12]
-    if len(starts) < n_show + 1:
-        raise LimitError("the simulation did not reach the cycles to show; raise max_firings")
-    t0, t1 = starts[0], starts[n_show]
+    w = periodic_window(cn, run.periodic, step0, n_show, max_firings)
+    t_cycle, method, t_sim, trace, (t0, t1), warnings = (
+        w.cycle_time,
+        w.method,
+        w.cycle_time_simulated,
+        w.trace,
+        w.window,
+        w.warnings,
+    )
     gantt = gantt_segments(cell, cycle, cn, trace, t0, t1)
 
     robot = robot_time(cycle, t_cycle)
@@ -281,6 +268,44 @@ def time_cycle(
         gantt,
         warnings,
     )
+
+
+@dataclass(frozen=True)
+class PeriodicWindow:
+    """The periodic regime of a timed cell net: cycle time (s) by ``method`` (max-plus
+    on a timed event graph, else the simulated period per firing of the reference
+    transition), the simulated value, a trace covering the shown cycles and the
+    ``window`` (t0, t1) of ``cycles_shown`` cycles starting at a firing of the reference."""
+
+    cycle_time: float
+    method: str
+    cycle_time_simulated: float
+    trace: list[Firing]
+    window: tuple[float, float]
+    warnings: list[str]
+
+
+def periodic_window(cn: CellNet, per: Any, step0: str, n_show: int, max_firings: int) -> PeriodicWindow:
+    """Cycle time and Gantt window of a net whose simulation found the periodic regime
+    ``per``; ``step0`` is the transition one firing of which starts a cycle."""
+    warnings: list[str] = []
+    # cycles per period: firings of step 0's transition in one period
+    t_sim = per.period / max(1, per.firings.get(step0, 1))
+    eg = cn.event_graph()
+    if eg.is_marked_graph:
+        ct = eg.cycle_time(max_firings)
+        t_cycle, method = ct.cycle_time, ct.method
+        if not _close(t_cycle, t_sim):
+            warnings.append(f"max-plus cycle time {t_cycle:.6g} s differs from the simulated {t_sim:.6g} s")
+    else:
+        t_cycle, method = t_sim, "simulation"
+    # Gantt window: n_show cycles from a firing of step 0 in the periodic regime.
+    need = math.ceil((n_show + 1) * t_sim / per.period) + 2
+    trace = cn.net.simulate_timed(per.start + per.period * need, max_firings, False).trace
+    starts = [f.start for f in trace if f.transition == step0 and f.start >= per.start - 1e-12]
+    if len(starts) < n_show + 1:
+        raise LimitError("the simulation did not reach the cycles to show; raise max_firings")
+    return PeriodicWindow(t_cycle, method, t_sim, trace, (starts[0], starts[n_show]), warnings)
 
 
 def robot_time(cycle: ServiceCycle, t_cycle: float) -> RobotTime:
