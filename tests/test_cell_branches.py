@@ -79,32 +79,46 @@ def test_every_reachable_branch_is_one_branch_around_the_cycle(demo):
             assert np.allclose(wrapped, 0, atol=1e-6), (eq, kind, b.branch)
 
 
-def test_posture_branch_is_kept_by_default_and_the_better_one_is_named(demo):
-    chosen = [b for b in demo.plan.branches if b.chosen]
-    assert len(chosen) == 1 and chosen[0].preferred
-    best = min((b for b in demo.plan.branches if b.reachable), key=lambda b: b.metrics["duration_estimate"])
-    if best.branch != chosen[0].branch:
-        assert any(n.startswith("IK branches:") and best.label in n for n in demo.plan.notes)
-
-
-def test_branch_best_uses_the_best_branch_and_shortens_the_moves(demo):
+@pytest.fixture(scope="module")
+def posture():
     text = DEMO.read_text().replace(
-        "  default_acceleration: 8 ", "  branch: best\n  default_acceleration: 8 "
+        "  default_acceleration: 8 ", "  branch: posture\n  default_acceleration: 8 "
     )
-    assert "branch: best" in text
-    res = plan_cell(parse_cell(text, "best.yaml", DEMO.parent))
-    assert res.ok
-    best = min((b for b in res.plan.branches if b.reachable), key=lambda b: b.metrics["duration_estimate"])
-    assert [b.branch for b in res.plan.branches if b.chosen] == [best.branch]
-    robot = res.plan.robot
-    for pm in res.plan.moves:
+    assert "branch: posture" in text
+    return plan_cell(parse_cell(text, "posture.yaml", DEMO.parent))
+
+
+def test_branch_posture_keeps_the_posture_branch_and_names_the_better_one(posture):
+    chosen = [b for b in posture.plan.branches if b.chosen]
+    assert len(chosen) == 1 and chosen[0].preferred
+    best = min(
+        (b for b in posture.plan.branches if b.reachable), key=lambda b: b.metrics["duration_estimate"]
+    )
+    if best.branch != chosen[0].branch:
+        assert any(n.startswith("IK branches:") and best.label in n for n in posture.plan.notes)
+
+
+def test_best_branch_is_the_default_and_is_best_by_the_planned_cycle(demo, posture):
+    """The branches within 10 % of the best estimate are planned in full; the kept one has
+    the shortest planned cycle, and no note is left that the file could have avoided."""
+    assert demo.ok
+    planned = {
+        b.branch: b.metrics["planned_cycle_time"]
+        for b in demo.plan.branches
+        if "planned_cycle_time" in b.metrics
+    }
+    assert len(planned) >= 2
+    [chosen] = [b.branch for b in demo.plan.branches if b.chosen]
+    assert planned[chosen] == pytest.approx(min(planned.values()))
+    assert demo.timing.cycle_time == pytest.approx(planned[chosen])
+    robot = demo.plan.robot
+    for pm in demo.plan.moves:
         for p in pm.points:  # every planned point lies on the chosen branch
-            on = robot.ikine_a(p.pose).branch(best.branch)
+            on = robot.ikine_a(p.pose).branch(chosen)
             assert on is not None and np.allclose(np.angle(np.exp(1j * (p.q - on))), 0, atol=1e-6)
-    moves = sum(pm.duration for pm in res.plan.moves)
-    before = sum(pm.duration for pm in demo.plan.moves)
-    assert moves < before  # the estimate's ranking holds for the planned splines here
-    assert res.timing.cycle_time <= demo.timing.cycle_time + 1e-9
+    assert demo.timing.cycle_time <= posture.timing.cycle_time + 1e-9
+    assert not any(n.startswith("IK branches:") for n in demo.plan.notes)
+    assert any(n.startswith("IK branches:") for n in demo.plan.info)
 
 
 def test_entry_sides_are_compared_by_the_criterion():
@@ -127,7 +141,9 @@ def test_report_shows_the_branch_comparison(demo):
 def test_a_posture_whose_branch_misses_points_reports_the_flip():
     # posture with the wrist flipped the other way: branch 3, on which TO1 and TO2 have no
     # solution inside the limits — those points are solved on another branch, and said so
-    text = DEMO.read_text().replace("posture: [0, -90, 90, -90, -90, 0]", "posture: [0, -90, 90, -90, 90, 0]")
+    text = DEMO.read_text().replace(
+        "posture: [0, -90, 90, -90, -90, 0]", "posture: [0, -90, 90, -90, 90, 0]\n  branch: posture"
+    )
     res = plan_cell(parse_cell(text, "flip.yaml", DEMO.parent))
     flips = [n for n in res.plan.notes if n.startswith("branch flip")]
     assert flips and all("branch 3" in n for n in flips)

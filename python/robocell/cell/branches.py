@@ -31,7 +31,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from robocell.cell.geometry import StationPoints
-from robocell.cell.scenes import Move, ServiceCycle
+from robocell.cell.scenes import ServiceCycle
+from robocell.cell.turns import JointLimits, choose_turns, cycle_visits
 from robocell.errors import RobocellError
 from robocell.robot import Robot
 
@@ -105,23 +106,19 @@ def solve_on_branch(
 
 
 def cycle_metrics(
-    cycle: ServiceCycle, q: dict[tuple[str, str], Array], vmax: Array, amax: Array
+    cycle: ServiceCycle, q: dict[tuple[str, str], Array], lim: JointLimits, criterion: str = "duration"
 ) -> dict[str, float]:
-    """The branch-comparison metrics of a cycle whose points have joint values ``q``."""
+    """The branch-comparison metrics of a cycle whose points have joint values ``q``, with
+    the joint turns chosen around the closed cycle by ``criterion`` (robocell.cell.turns)."""
     duration = travel = moving = 0.0
-    for s in cycle.steps:
-        if not isinstance(s, Move):
-            continue
-        qs = np.array(
-            [
-                q[(s.source, "part")],
-                q[(s.source, "approach")],
-                q[(s.target, "approach")],
-                q[(s.target, "part")],
-            ]
-        )
-        dq = np.diff(qs, axis=0)
-        duration += sum(rest_to_rest_time(d, vmax, amax) for d in dq)
+    moves = cycle.moves
+    visits = cycle_visits([m.source for m in moves], q, lim)
+    turns = choose_turns(visits, lim, criterion)
+    for k in range(len(moves)):
+        a0, p0 = turns.visit_q(visits, k)
+        a1, p1 = turns.visit_q(visits, (k + 1) % len(moves))
+        dq = np.diff(np.array([p0, a0, a1, p1]), axis=0)
+        duration += sum(rest_to_rest_time(d, lim.vmax, lim.amax) for d in dq)
         per_joint = np.abs(dq).sum(axis=0)
         travel += float(per_joint.sum())
         moving += float((per_joint > 1e-3).sum())
@@ -136,9 +133,10 @@ def compare_branches(
     vmax: Array,
     amax: Array,
     preferred: int | None,
+    criterion: str = "duration",
 ) -> list[BranchVariant]:
     """Every closed-form branch of the robot measured around the cycle (empty when the
-    robot has no closed form)."""
+    robot has no closed form), each with its joint turns chosen around the cycle."""
     points = _points_in_order(cycle, stations)
     if not points:
         return []
@@ -151,7 +149,8 @@ def compare_branches(
         q, why = solve_on_branch(robot, points, b, q0)
         v = BranchVariant(b, q is not None, why, preferred=b == preferred)
         if q is not None:
-            v.metrics = cycle_metrics(cycle, q, vmax, amax)
+            lim = JointLimits(robot.qlim, ~np.asarray(robot.prismatic, dtype=bool), vmax, amax)
+            v.metrics = cycle_metrics(cycle, q, lim, criterion)
         out.append(v)
     return out
 

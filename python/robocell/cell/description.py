@@ -84,10 +84,12 @@ class RobotSpec(_Strict):
     #: Preferred posture (robot file units: angle unit for revolute, length for prismatic):
     #: IK picks the branch nearest to it, and keeps it around the cycle.
     posture: list[float] | None = None
-    #: IK branch around the cycle: ``posture`` keeps the closed-form branch of ``posture``;
-    #: ``best`` takes the branch best by the cell's criterion (the comparison is reported
-    #: either way; robocell.cell.branches).
-    branch: Literal["posture", "best"] = "posture"
+    #: IK branch around the cycle: ``best`` (default) takes the branch best by the cell's
+    #: criterion — the branches whose estimates are within 10 % of the best are planned in
+    #: full and the one with the shortest planned cycle is kept; ``posture`` keeps the
+    #: closed-form branch of ``posture`` (the comparison is reported either way;
+    #: robocell.cell.branches).
+    branch: Literal["posture", "best"] = "best"
     #: Cartesian speed and acceleration of the straight departure/approach segments (length/s, /s²).
     cartesian_speed: float = Field(250.0, gt=0)
     cartesian_acceleration: float = Field(1000.0, gt=0)

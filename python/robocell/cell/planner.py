@@ -29,6 +29,7 @@ from robocell.cell.collision import BoxSet, Collision, cell_boxes, first_collisi
 from robocell.cell.description import ZONE_GROUPS, Direction, Equipment, Gripper, LoadedCell
 from robocell.cell.geometry import StationPoints, direction, frame_pose, length_scale, station_points
 from robocell.cell.scenes import Move, Operation, ServiceCycle
+from robocell.cell.turns import JointLimits, TurnPlan, choose_turns, cycle_visits
 from robocell.errors import ConvergenceError, RobocellError
 from robocell.motion import CartesianPath, Spline
 from robocell.robot import Robot
@@ -91,6 +92,13 @@ class PlannedMove:
     def duration(self) -> float:
         return float(self.chosen.t[-1]) if self.chosen is not None else 0.0
 
+    @property
+    def turn(self) -> Array:
+        """Per-joint motion A_H → A_K (rad / m): the sign says which way a joint turns."""
+        if len(self.points) < 4:
+            return np.zeros(0)
+        return self.points[3].q - self.points[0].q
+
 
 @dataclass
 class CellPlan:
@@ -108,6 +116,10 @@ class CellPlan:
     notes: list[str] = field(default_factory=list)
     #: The closed-form IK branches compared around the cycle (robocell.cell.branches).
     branches: list[BranchVariant] = field(default_factory=list)
+    #: The joint turns chosen around the cycle (robocell.cell.turns); None when a point failed.
+    turns: TurnPlan | None = None
+    #: What the cell file answered on purpose (a default it set), said once as information.
+    info: list[str] = field(default_factory=list)
 
 
 # ---- the robot placed in the cell ----------------------------------------------------
@@ -130,26 +142,33 @@ def cell_robot(lc: LoadedCell) -> Robot:
     return Robot.from_dict(d, name=f"{robot.name} in {lc.cell.name}")
 
 
-def drive_limits(lc: LoadedCell, robot: Robot) -> tuple[Array, Array, Array, list[str]]:
+def drive_limits(lc: LoadedCell, robot: Robot) -> tuple[Array, Array, Array, list[str], list[str]]:
     """Velocity and acceleration limits the cell may use (the drives' limits times the
     cell's fractions; the cell's defaults where the robot file gives none) and the
-    effort limits (NaN where none)."""
+    effort limits (NaN where none), with the warnings (a default the cell file does not
+    set is used) and information (a default the cell file sets on purpose is used)."""
     spec = lc.cell.the_robot
-    warnings = []
+    warnings, info = [], []
     v, a = robot.velocity_limits.copy(), robot.acceleration_limits.copy()
-    for name, arr, default in (
-        ("velocity", v, spec.default_velocity),
-        ("acceleration", a, spec.default_acceleration),
+    for name, arr, default, unit in (
+        ("velocity", v, spec.default_velocity, "rad/s or m/s"),
+        ("acceleration", a, spec.default_acceleration, "rad/s² or m/s²"),
     ):
         missing = np.where(np.isnan(arr))[0]
         if missing.size:
             joints = ", ".join(str(j + 1) for j in missing)
-            warnings.append(
-                f"{robot.name}: joints {joints} have no {name} limit in the robot file; "
-                f"using the cell's default_{name} = {default}"
-            )
+            if f"default_{name}" in spec.model_fields_set:
+                info.append(
+                    f"{robot.name}: joints {joints} take the cell's default_{name} = {default} {unit} "
+                    f"(the robot file gives no {name} limits)"
+                )
+            else:
+                warnings.append(
+                    f"{robot.name}: joints {joints} have no {name} limit in the robot file; "
+                    f"using the cell's default_{name} = {default} {unit} (set it in the cell file to say so)"
+                )
             arr[missing] = default
-    return v * spec.speed_fraction, a * spec.acceleration_fraction, robot.effort_limits, warnings
+    return v * spec.speed_fraction, a * spec.acceleration_fraction, robot.effort_limits, warnings, info
 
 
 def posture(lc: LoadedCell, robot: Robot) -> Array:
@@ -523,7 +542,10 @@ def plan_move(
     sols: dict[tuple[str, str], PointSolution],
     limits: tuple[Array, Array, Array],
     boxes: BoxSet | None = None,
+    joint_points: Array | None = None,
 ) -> PlannedMove:
+    """Plan one move through its four characteristic points; ``joint_points`` (4, n) are
+    their joint values with the cycle's turns (robocell.cell.turns), default the IK's."""
     vmax, amax, tau_max = limits
     keys = [
         (move.source, "part", "A_H"),
@@ -532,11 +554,12 @@ def plan_move(
         (move.target, "part", "A_K"),
     ]
     points = []
-    for eq, kind, name in keys:
+    for k, (eq, kind, name) in enumerate(keys):
         s = sols.get((eq, kind))
         if s is None:
             return PlannedMove(index, move, points, violations=[f"no IK solution at {name} of {eq}"])
-        points.append(PointSolution(name, eq, s.pose, s.q, s.ok, s.error))
+        q = s.q if joint_points is None else joint_points[k]
+        points.append(PointSolution(name, eq, s.pose, q, s.ok, s.error))
     pm = PlannedMove(index, move, points)
     if not all(p.ok for p in points):
         pm.violations.append("a characteristic point is unreachable; the move is not planned")
@@ -640,26 +663,34 @@ def limit_violations(v: Variant, robot: Robot, vmax: Array, amax: Array, tau_max
 
 
 # ---- the whole cycle ------------------------------------------------------------------
-def plan_cycle(lc: LoadedCell, cycle: ServiceCycle) -> CellPlan:
-    """Plan every move of a service cycle; failures and warnings are collected."""
+def plan_cycle(
+    lc: LoadedCell, cycle: ServiceCycle, branch: int | None = None, turns: str = "cycle"
+) -> CellPlan:
+    """Plan every move of a service cycle; failures and warnings are collected. The IK
+    branch is ``branch`` when given, else the file's ``robot.branch`` rule (``best``: the
+    best branch by the cell's criterion estimate; ``posture``: the posture's branch).
+    ``turns="cycle"`` chooses every joint's turns around the closed cycle
+    (robocell.cell.turns); ``"ik"`` takes the joint values as the IK gives them (for
+    comparison: revolute angles in (−π, π], the long ways wherever they fall)."""
     phases: dict[str, float] = {}
     t0 = time.perf_counter()
     robot = cell_robot(lc)
-    vmax, amax, tau_max, warnings = drive_limits(lc, robot)
+    vmax, amax, tau_max, warnings, info = drive_limits(lc, robot)
     failures: list[Failure] = []
     notes: list[str] = []
     q0 = posture(lc, robot)
     preferred = preferred_branch(robot, q0)
     stations, sols = solve_stations(lc, robot, cycle, q0, failures, notes, preferred, (vmax, amax))
-    branches = compare_branches(robot, cycle, stations, q0, vmax, amax, preferred)
+    branches = compare_branches(robot, cycle, stations, q0, vmax, amax, preferred, lc.cell.criterion)
     best = best_branch(branches, lc.cell.criterion)
-    chosen = preferred
-    if lc.cell.the_robot.branch == "best" and best is not None and best.branch != preferred:
-        failures, notes, chosen = [], [], best.branch
+    rule = lc.cell.the_robot.branch
+    chosen = branch if branch is not None else (best.branch if rule == "best" and best else preferred)
+    if chosen != preferred:
+        failures, notes = [], []
         stations, sols = solve_stations(lc, robot, cycle, q0, failures, notes, chosen, (vmax, amax))
     for b in branches:
         b.chosen = b.branch == chosen
-    if best is not None and best.branch != chosen:
+    if rule == "posture" and best is not None and best.branch != chosen:
         used = next((b for b in branches if b.chosen and b.reachable), None)
         if used is not None:
             key = best_key(lc.cell.criterion)
@@ -671,19 +702,62 @@ def plan_cycle(lc: LoadedCell, cycle: ServiceCycle) -> CellPlan:
     boxes = cell_boxes(lc)
     inside = points_inside(boxes, [(eq, k, sol.pose[:3, 3]) for (eq, k), sol in sols.items()])
     failures += [Failure("point inside an obstacle", eq, msg) for eq, msg in inside]
+    lim = JointLimits(robot.qlim, ~np.asarray(robot.prismatic, dtype=bool), vmax, amax)
+    turn_plan, joint_points = (
+        plan_turns(cycle, sols, lim, lc.cell.criterion) if turns == "cycle" else (None, None)
+    )
+    notes += turn_plan.notes if turn_plan is not None else []
     t1 = time.perf_counter()
+    steps = [(i, s) for i, s in enumerate(cycle.steps) if isinstance(s, Move)]
     moves = [
-        plan_move(lc, robot, i, s, sols, (vmax, amax, tau_max), boxes)
-        for i, s in enumerate(cycle.steps)
-        if isinstance(s, Move)
+        plan_move(
+            lc, robot, i, s, sols, (vmax, amax, tau_max), boxes, joint_points[k] if joint_points else None
+        )
+        for k, (i, s) in enumerate(steps)
     ]
     phases["motion_and_dynamics"] = (time.perf_counter() - t1) * 1e3
     for pm in moves:
         for v in pm.violations:
             failures.append(Failure("move", f"move {pm.index} {pm.move.label}", v))
     return CellPlan(
-        robot, cycle, moves, stations, failures, warnings, vmax, amax, tau_max, phases, notes, branches
+        robot,
+        cycle,
+        moves,
+        stations,
+        failures,
+        warnings,
+        vmax,
+        amax,
+        tau_max,
+        phases,
+        notes,
+        branches,
+        turn_plan,
+        info,
     )
+
+
+def plan_turns(
+    cycle: ServiceCycle, sols: dict[tuple[str, str], PointSolution], lim: JointLimits, criterion: str
+) -> tuple[TurnPlan | None, list[Array] | None]:
+    """The joint turns of every visit chosen around the closed cycle, and each move's four
+    joint vectors (A_H, A_Y, A_П, A_K) with them; (None, None) when a point has no solution."""
+    moves = cycle.moves
+    if not moves or any(not (s.ok) for s in sols.values()):
+        return None, None
+    names = [m.source for m in moves]
+    if any(m.target != moves[(k + 1) % len(moves)].source for k, m in enumerate(moves)):
+        return None, None
+    if any((n, k) not in sols for n in names for k in ("approach", "part")):
+        return None, None
+    visits = cycle_visits(names, {key: s.q for key, s in sols.items()}, lim)
+    plan = choose_turns(visits, lim, criterion)
+    out = []
+    for k in range(len(moves)):
+        a0, p0 = plan.visit_q(visits, k)
+        a1, p1 = plan.visit_q(visits, (k + 1) % len(moves))
+        out.append(np.array([p0, a0, a1, p1]))
+    return plan, out
 
 
 def step_durations(lc: LoadedCell, plan: CellPlan) -> dict[int, float]:

@@ -430,6 +430,19 @@ def _xyz_mm(x: Any) -> str:
     return ", ".join(_num(c, 1, 1000.0) for c in v[:3])
 
 
+def _turns(turn: list[Any], prismatic: list[bool]) -> str:
+    """Each joint's signed motion over the move (deg, or mm for prismatic joints); a turn
+    over half a revolution (the long way round) in bold."""
+    if not turn:
+        return "—"
+    out = []
+    for j, t in enumerate(turn):
+        pr = j < len(prismatic) and prismatic[j]
+        text = _num(t, 1, 1000.0 if pr else 180.0 / math.pi)
+        out.append(f"<b>{text}</b>" if not pr and isinstance(t, (int, float)) and abs(t) > math.pi else text)
+    return ", ".join(out)
+
+
 def _moves(r: Mapping[str, Any]) -> str:
     moves = [_dict(m) for m in _list(r.get("moves"))]
     ops = [_dict(o) for o in _list(r.get("operations"))]
@@ -438,6 +451,8 @@ def _moves(r: Mapping[str, Any]) -> str:
     out = []
     if moves:
         rows, cls = [], []
+        n_j = _n_joints(r)
+        _, pris_j = _joint_meta(r, n_j)
         for m in moves:
             viol = _list(m.get("violations"))
             rows.append(
@@ -449,6 +464,7 @@ def _moves(r: Mapping[str, Any]) -> str:
                     else '<span style="color:#1c7ed6">empty</span>',
                     _e(m.get("gripper") or "—"),
                     _num(m.get("duration"), 3),
+                    _turns(_list(m.get("turn")), pris_j),
                     _e(m.get("variant") or "—"),
                     '<span class="ok">none</span>' if not viol else "<br>".join(_e(v) for v in viol),
                 ]
@@ -457,10 +473,19 @@ def _moves(r: Mapping[str, Any]) -> str:
         total = sum(float(m["duration"]) for m in moves if isinstance(m.get("duration"), (int, float)))
         out.append(
             _table(
-                ["#", "from → to", "load", "gripper", "duration [s]", "chosen variant", "limit violations"],
+                [
+                    "#",
+                    "from → to",
+                    "load",
+                    "gripper",
+                    "duration [s]",
+                    "joint turns A_H → A_K [deg / mm]",
+                    "chosen variant",
+                    "limit violations",
+                ],
                 rows,
                 cls,
-                numeric=[True, False, False, False, True, False, False],
+                numeric=[True, False, False, False, True, False, False, False],
             )
         )
         out.append(f"<p>Total moving time {_num(total, 3)} s.</p>")
@@ -1021,10 +1046,13 @@ def _warnings(r: Mapping[str, Any], problems: Sequence[str]) -> str:
             out.append("<ul>" + "".join(f"<li>{_e(x)}</li>" for x in msgs) + "</ul>")
     if warnings:
         out.append("<h3>Warnings</h3><ul>" + "".join(f"<li>{_e(w)}</li>" for w in warnings) + "</ul>")
+    info = [str(n) for n in _list(r.get("info"))]
+    if info:
+        out.append("<h3>Information</h3><ul>" + "".join(f"<li>{_e(n)}</li>" for n in info) + "</ul>")
     notes = [str(n) for n in _list(r.get("notes"))]
     if notes:
         out.append(
-            "<h3>Planner notes (entry sides, IK branches)</h3><ul>"
+            "<h3>Planner notes (entry sides, IK branches, joint turns)</h3><ul>"
             + "".join(f"<li>{_e(n)}</li>" for n in notes)
             + "</ul>"
         )

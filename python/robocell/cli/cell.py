@@ -61,6 +61,7 @@ def _summary(res: CellResult | LinkedResult) -> list[str]:
     )
     for f in d["failures"]:
         lines.append(f"failure: {f['what']} at {f['where']}: {f['reason']}")
+    lines += [f"info: {n}" for n in d.get("info", [])]
     lines += [f"note: {n}" for n in d["notes"]]
     lines += [f"warning: {w}" for w in d["warnings"]]
     return lines
