@@ -270,3 +270,36 @@ def test_large_cell_uses_module_invariants(two_machine: Cell) -> None:
     v = verify(c, service_cycle(c, "two_grippers"))
     assert v.ok and v.states == 1216 and v.covered_by_p_invariants
     assert len(v.p_invariants) == 1 + 2 + 6 + 2  # robot, grippers, machines, stores
+
+
+# ---- a machine unloaded by its own catcher (fig. 16.6) ---------------------------------
+
+
+def test_the_lathe_is_only_loaded_by_the_robot_its_catcher_unloads_it(lathe: Cell) -> None:
+    cycle = service_cycle(lathe, "one_gripper")
+    assert [(op.action, op.equipment) for op in cycle.operations] == [("take", "T"), ("load", "L")]
+    cn = cell_net(lathe, cycle, detail="timed")
+    [catcher] = [t for t in cn.net.transitions if t.id == "catcher_L"]
+    assert catcher.delay == pytest.approx(2.0)
+    assert verify(lathe, cycle, net=cn).ok
+
+
+def test_the_lathe_cycle_time_is_the_machine_circuit(lathe: Cell) -> None:
+    from robocell.cell.scenes import with_durations
+    from robocell.cell.timing import time_cycle
+
+    cycle = service_cycle(lathe, "one_gripper")
+    timed = with_durations(cycle, {i: 1.0 for i in range(len(cycle.steps))})
+    t = time_cycle(lathe, timed)
+    # load (1 s) → machining 60 s → catcher 2 s → free; the robot's 4 s circuit waits
+    assert t.cycle_time == pytest.approx(63.0)
+
+
+def test_fig_16_8_needs_a_machine_with_a_catcher(lathe: Cell) -> None:
+    plain = lathe.model_copy(
+        update={
+            "equipment": [e.model_copy(update={"unloader": None}) for e in lathe.equipment],
+        }
+    )
+    with pytest.raises(InputError, match="catcher"):
+        cell_net(plain, service_cycle(lathe, "one_gripper"), detail="textbook")

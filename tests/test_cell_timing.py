@@ -107,8 +107,10 @@ def test_serial_order_adds_the_processing_times(two_machine: Cell) -> None:
 def test_lathe_cell(two_machine: Cell) -> None:
     lathe = load_cell(ROOT / "examples/cells/lathe_cell.yaml").cell
     t = time_cycle(lathe, uniform(service_cycle(lathe, "one_gripper")))
-    # unload L, move, put T, take T, move, load L: R = 8 s, T = 60 + 8
-    assert t.cycle_time == pytest.approx(68.0) and t.machines["L"].idle == pytest.approx(8.0)
+    # take T, move, load L, move back: R = 4 s; the catcher unloads L (2 s), so the
+    # machine's circuit load 1 + machining 60 + catcher 2 = 63 s sets the cycle
+    assert t.cycle_time == pytest.approx(63.0) and t.machines["L"].idle == pytest.approx(3.0)
+    assert t.circuits["L"] == pytest.approx(63.0) and t.bottleneck == "L"
     assert t.parts_per_cycle == 1
 
 

@@ -74,6 +74,9 @@ class Frame(_Strict):
 class RobotSpec(_Strict):
     """The robot: a zoo name or a robot file (path relative to the cell file)."""
 
+    #: The robot's name in results, Gantt rows and messages (``robot R1``); a cell with
+    #: several robots names each one in ``robots[].id``.
+    id: str = "R1"
     model: str
     base: Frame = Frame()
     #: Flange → gripper centre (TCP), length/angle units; added to the robot's own tool.
@@ -178,6 +181,16 @@ class Equipment(_Strict):
     #: Distance from the part point to the departure/approach point (length units).
     safe_distance: float = Field(100.0, gt=0)
     processing_time: float = Field(0.0, ge=0)
+    #: A device of the machine that unloads it when it has machined the part (a catcher,
+    #: a chute, a conveyor end; textbook fig. 16.6): the robot only loads it, and the part
+    #: leaves the cell through it (the last machine of the route; the cell's ``output``
+    #: may name the machine itself).
+    unloader: Literal["catcher", "chute", "conveyor"] | None = None
+    #: A device that loads the machine itself (a bar feeder, §12.1 example 1.2): the robot
+    #: only unloads it (the first machine of the route; ``input`` may name it).
+    loader: Literal["bar_feeder", "conveyor", "magazine"] | None = None
+    #: Time of the machine's own unloading or loading device (s).
+    device_time: float = Field(0.0, ge=0)
     capacity: int = Field(1, ge=1)
     #: Boxes of the equipment's body (its frame) the robot must keep clear of.
     obstacles: list[Obstacle] = Field(default_factory=list)
@@ -439,11 +452,15 @@ def check_references(lc: LoadedCell) -> None:
             raise lc.error(f"route[{k}]", f"`{m}` is a {c.equipment[ids[m]].kind}, the route lists machines")
     if len(set(c.route)) != len(c.route):
         raise lc.error("route", "a machine appears twice in the route")
+    _check_devices(lc, ids)
     for key, kind in (("input", "input_store"), ("output", "output_store")):
         eid = getattr(c, key)
         if eid not in ids:
             raise lc.error(key, f"unknown equipment `{eid}`; known: {known}")
-        if c.equipment[ids[eid]].kind not in (kind, "conveyor", "transfer_table"):
+        e = c.equipment[ids[eid]]
+        if (key == "output" and e.unloader) or (key == "input" and e.loader):
+            continue  # the part leaves through (enters by) the machine's own device
+        if e.kind not in (kind, "conveyor", "transfer_table"):
             raise lc.error(
                 key,
                 f"`{eid}` is a {c.equipment[ids[eid]].kind}; "
@@ -466,6 +483,26 @@ def check_references(lc: LoadedCell) -> None:
         raise lc.error("scene", "the one_gripper_storage scene needs `storage` positions")
     _check_grippers(lc, ids)
     _check_zone_groups(lc)
+
+
+def _check_devices(lc: LoadedCell, ids: dict[str, int]) -> None:
+    """A machine's own unloader serves the last machine of the route (the part leaves the
+    cell through it), a loader the first; only machines have them."""
+    c = lc.cell
+    for i, e in enumerate(c.equipment):
+        for key, where, pos in (("unloader", "last", -1), ("loader", "first", 0)):
+            if getattr(e, key) is None:
+                continue
+            if e.kind != "machine":
+                raise lc.error(f"equipment[{i}].{key}", f"`{e.id}` is a {e.kind}; only machines have a {key}")
+            if c.route and c.route[pos] != e.id:
+                raise lc.error(
+                    f"equipment[{i}].{key}",
+                    f"`{e.id}` has {'an' if key == 'unloader' else 'a'} {key}, so it must be the "
+                    f"{where} machine of the route (the part {'leaves' if pos else 'enters'} "
+                    f"the cell through it); the route is {', '.join(c.route)}",
+                )
+    _ = ids
 
 
 def _check_grippers(lc: LoadedCell, ids: dict[str, int]) -> None:

@@ -40,6 +40,7 @@ from typing import Any
 
 import numpy as np
 
+from robocell.cell.classification import Classification, classify_several
 from robocell.cell.description import Cell, LoadedCell
 from robocell.cell.logic import (
     CellNet,
@@ -50,6 +51,7 @@ from robocell.cell.logic import (
     item_words,
     verify,
 )
+from robocell.cell.planner import PlannedMove
 from robocell.cell.run import CellResult, Progress, plan_one_robot, result_dict
 from robocell.cell.scenes import Move, Operation, ServiceCycle
 from robocell.cell.stations import Station, split_stations
@@ -61,6 +63,7 @@ from robocell.cell.timing import (
     _circuits,
     gantt_segments,
     machine_times,
+    parts_per_cycle,
     periodic_window,
     robot_time,
 )
@@ -408,7 +411,7 @@ def time_linked(
             "the robots wait for each other at the transfer zones"
         )
     last = ln.stations[-1]
-    parts = sum(1 for s in ln.cycles[-1].operations if s.action == "put" and s.equipment == last.cell.output)
+    parts = parts_per_cycle(last.cell, ln.cycles[-1])
     return LinkedTiming(
         t_cycle,
         method,
@@ -532,8 +535,45 @@ class LinkedResult:
             and self.timing is not None
         )
 
+    # One shape with the one-robot result (robocell.cell.run.CellResult).
+    @property
+    def robots(self) -> dict[str, CellResult]:
+        """Robot id → its station's one-robot result (planned alone, its transfer
+        positions as always-ready stores)."""
+        return {st.robot_id: r for st, r in zip(self.stations, self.results, strict=True)}
+
+    @property
+    def moves(self) -> list[PlannedMove]:
+        """Every planned move of every robot, station by station; ``move.robot`` names its robot."""
+        return [pm for r in self.results for pm in r.plan.moves]
+
+    @property
+    def cell_net(self) -> CellNet:
+        """The joined, verified Petri net of the whole cell (``.net`` is the Net)."""
+        return self.net.cell_net
+
+    @property
+    def classification(self) -> Classification:
+        """Multi-position structure, mixed layout scheme (§11.2)."""
+        parts = [r.classification for r in self.results if r.classification is not None]
+        return classify_several(
+            self.loaded, [r.plan.robot.name.split(" in ")[0] for r in self.results], parts
+        )
+
     def to_dict(self) -> dict[str, Any]:
         return linked_result_dict(self)
+
+    def __repr__(self) -> str:
+        t = f"{self.timing.cycle_time:.2f} s" if self.timing is not None else "no cycle time"
+        return (
+            f"<LinkedResult {self.loaded.cell.name!r}: {len(self.results)} robots, {t}, "
+            f"{'ok' if self.ok else 'not ok'}>"
+        )
+
+    def __str__(self) -> str:
+        from robocell.cell.summary import summary_lines
+
+        return "\n".join(summary_lines(self.to_dict()))
 
 
 def plan_linked(lc: LoadedCell, scene: str | None = None, progress: Progress | None = None) -> LinkedResult:
@@ -596,6 +636,12 @@ def linked_result_dict(r: LinkedResult) -> dict[str, Any]:
 
     fit = [d["fitness"] for d in per]
     timing: dict[str, Any] = r.timing.to_dict() if r.timing is not None else {"error": r.timing_error}
+    timing["scene"] = r.scene
+    timing["scenes"] = [
+        {**s, "robot": st.robot_id}
+        for st, d in zip(r.stations, per, strict=True)
+        for s in d["timing"]["scenes"]
+    ]
     timing["stations"] = [
         {
             "robot": st.robot_id,
@@ -618,6 +664,7 @@ def linked_result_dict(r: LinkedResult) -> dict[str, Any]:
             "robots": robots,
             "transfers": list(r.net.transfers),
         },
+        "classification": r.classification.to_dict(),
         "layout": {
             "equipment": list(equipment.values()),
             "robots": layout_robots,
@@ -625,6 +672,17 @@ def linked_result_dict(r: LinkedResult) -> dict[str, Any]:
             "obstacles": list({o["name"]: o for d in per for o in d["layout"]["obstacles"]}.values()),
         },
         "moves": moves,
+        # the first robot's joints (each robot's own in its station's dict)
+        "joint_names": per[0]["joint_names"],
+        "prismatic": per[0]["prismatic"],
+        "operations": [
+            {**o, "robot": st.robot_id}
+            for st, d in zip(r.stations, per, strict=True)
+            for o in d["operations"]
+        ],
+        "branches": [
+            {**b, "robot": st.robot_id} for st, d in zip(r.stations, per, strict=True) for b in d["branches"]
+        ],
         "fitness": {
             "ok": all(f["ok"] for f in fit),
             "messages": [
@@ -637,6 +695,7 @@ def linked_result_dict(r: LinkedResult) -> dict[str, Any]:
         "timing": timing,
         "warnings": tagged("warnings") + (r.timing.warnings if r.timing else []),
         "notes": tagged("notes"),
+        "info": tagged("info"),
         "failures": tagged("failures"),
         "phases_ms": r.phases_ms,
         "stations": [

@@ -610,9 +610,39 @@ def cell_net(
                     {f"{mid}_done": 1},
                 )
                 machining[tid] = mid
+    _device_modules(b, cell, cycle, eq, timed)
 
     net = b.net(f"{cell.name}: {cycle.scene}", f"generated from the cell description ({detail})")
     return CellNet(cell, cycle, detail, net, b.meanings, step_of, machining, implicit)
+
+
+def _device_modules(
+    b: _Builder, cell: Cell, cycle: ServiceCycle, eq: dict[str, Equipment], timed: bool
+) -> None:
+    """A machine's own unloader (catcher) empties it when it is done; a loader fills it
+    from its own supply when it is free (§12.1, fig. 16.6): transitions of the machine
+    module, with the device's time."""
+    served = set(op.equipment for op in cycle.operations)
+    for mid in cell.route:
+        e = eq[mid]
+        if e.unloader is not None and mid in served:
+            b.transition(
+                f"{e.unloader}_{mid}",
+                f"{e.unloader} unloads {mid}",
+                f"the {e.unloader} of {mid} removes the machined part ({e.device_time:g} s)",
+                e.device_time,
+                {f"{mid}_done" if timed else f"{mid}_working": 1},
+                {f"{mid}_free": 1},
+            )
+        if e.loader is not None and mid in served:
+            b.transition(
+                f"{e.loader}_{mid}",
+                f"{e.loader.replace('_', ' ')} loads {mid}",
+                f"the {e.loader.replace('_', ' ')} of {mid} loads a blank ({e.device_time:g} s)",
+                e.device_time,
+                {f"{mid}_free": 1},
+                {f"{mid}_working": 1},
+            )
 
 
 def _textbook_single_position(cell: Cell, cycle: ServiceCycle) -> CellNet:
@@ -626,6 +656,11 @@ def _textbook_single_position(cell: Cell, cycle: ServiceCycle) -> CellNet:
         )
     m = cell.route[0]
     eq = _equipment(cell)
+    if eq[m].unloader is None:
+        raise InputError(
+            f"detail='textbook' is fig. 16.8's net of a machine unloaded by its own catcher; "
+            f"{m} has no `unloader` (set `unloader: catcher`), use detail='logic'"
+        )
     src = cell.input
     take = next(
         (

@@ -87,6 +87,8 @@ class PlannedMove:
     variants: list[Variant] = field(default_factory=list)
     chosen: Variant | None = None
     violations: list[str] = field(default_factory=list)
+    #: The robot that makes the move (its ``id`` in the cell file).
+    robot: str = "R1"
 
     @property
     def duration(self) -> float:
@@ -717,6 +719,7 @@ def plan_cycle(
     ]
     phases["motion_and_dynamics"] = (time.perf_counter() - t1) * 1e3
     for pm in moves:
+        pm.robot = lc.cell.the_robot.id
         for v in pm.violations:
             failures.append(Failure("move", f"move {pm.index} {pm.move.label}", v))
     return CellPlan(

@@ -353,6 +353,13 @@ def _summary(r: Mapping[str, Any]) -> str:
         ("service scene", _e(cell.get("scene", "—"))),
         ("variant criterion", _e(cell.get("criterion", "—"))),
     ]
+    kind = _dict(r.get("classification"))
+    if kind.get("scheme") is not None:
+        from robocell.cell.classification import classification_lines
+
+        for line in classification_lines(kind):
+            head, _, rest = line.partition(": ")
+            rows.append((_e(head), _e(rest)))
     parts.append(_kv(rows))
     phases = _dict(r.get("phases_ms"))
     if phases:

@@ -20,10 +20,11 @@ import numpy as np
 
 from robocell.cell import logic, timing
 from robocell.cell.branches import best_key
+from robocell.cell.classification import Classification, classify
 from robocell.cell.collision import Box, cell_boxes
 from robocell.cell.description import LoadedCell, load_cell
 from robocell.cell.geometry import frame_pose, length_scale
-from robocell.cell.planner import CellPlan, plan_cycle, robot_reach, step_durations
+from robocell.cell.planner import CellPlan, PlannedMove, plan_cycle, posture, robot_reach, step_durations
 from robocell.cell.scenes import SCENES, ServiceCycle, service_cycle, with_durations
 from robocell.errors import RobocellError
 
@@ -51,6 +52,8 @@ class CellResult:
     timing: Any
     scenes: list[Any] = field(default_factory=list)
     phases_ms: dict[str, float] = field(default_factory=dict)
+    #: Structure, layout scheme and production situation (§11.2, §12.1).
+    classification: Classification | None = None
 
     @property
     def ok(self) -> bool:
@@ -61,8 +64,35 @@ class CellResult:
             and self.timing is not None
         )
 
+    # One shape with the several-robot result (robocell.cell.linked.LinkedResult): a
+    # script written for one kind of cell reads the other.
+    @property
+    def robots(self) -> dict[str, CellResult]:
+        """Robot id → its one-robot result (here: this result, under the robot's id)."""
+        return {self.loaded.cell.the_robot.id: self}
+
+    @property
+    def moves(self) -> list[PlannedMove]:
+        """Every planned move of the cycle; ``move.robot`` names its robot."""
+        return list(self.plan.moves)
+
+    @property
+    def cell_net(self) -> Any:
+        """The verified Petri net of the cell (robocell.cell.logic.CellNet; ``.net`` is the Net)."""
+        return getattr(self.verification, "cell_net", None)
+
     def to_dict(self) -> dict[str, Any]:
         return result_dict(self)
+
+    def __repr__(self) -> str:
+        t = f"{self.timing.cycle_time:.2f} s" if self.timing is not None else "no cycle time"
+        ok = "ok" if self.ok else "not ok"
+        return f"<CellResult {self.loaded.cell.name!r}: scene {self.scene}, {t}, {ok}>"
+
+    def __str__(self) -> str:
+        from robocell.cell.summary import summary_lines
+
+        return "\n".join(summary_lines(self.to_dict()))
 
 
 def applicable_scenes(lc: LoadedCell) -> list[str]:
@@ -160,6 +190,8 @@ def plan_cell(
         return linked
     res = plan_one_robot(lc, scene, progress)
     res.phases_ms = {"read": read_ms, **res.phases_ms}
+    if res.timing is not None:  # the Gantt row of a robot is "robot <id>" in every result
+        res.timing = res.timing.renamed(f"robot {lc.cell.the_robot.id}")
     return res
 
 
@@ -186,7 +218,8 @@ def plan_one_robot(lc: LoadedCell, scene: str | None = None, progress: Progress 
     ver = row.verification if row.verification is not None else logic.verify(lc.cell, cycle)
     phases["verify_and_time"] = (time.perf_counter() - t2) * 1e3
     phases.update({f"plan.{k}": v for k, v in plan.phases_ms.items()})
-    return CellResult(lc, chosen, plan, cycle, ver, row.timing, results, phases)
+    kind = classify(lc, plan.robot, posture(lc, plan.robot))
+    return CellResult(lc, chosen, plan, cycle, ver, row.timing, results, phases, kind)
 
 
 def _custom_result(lc: LoadedCell, cycle: ServiceCycle) -> timing.SceneResult:
@@ -265,9 +298,14 @@ def _list(a: Any) -> Any:
 
 
 def result_dict(r: CellResult) -> dict[str, Any]:
+    """``result.json``: the same keys as a several-robot cell's
+    (robocell.cell.linked.linked_result_dict), with its one robot under its id."""
     lc, plan = r.loaded, r.plan
     c = lc.cell
     robot = plan.robot
+    rid = c.the_robot.id
+    layout = _layout(r)
+    layout["robots"] = [{"id": rid, **layout["robot"]}]
     return {
         "cell": {
             "name": c.name,
@@ -276,9 +314,12 @@ def result_dict(r: CellResult) -> dict[str, Any]:
             "scene": r.scene,
             "criterion": c.criterion,
             "robot": robot.name,
+            "robots": [{"id": rid, "model": robot.name, "scene": r.scene}],
+            "transfers": [],
         },
-        "layout": _layout(r),
-        "moves": [_move(pm, plan, _equipment_frames(lc)) for pm in plan.moves],
+        "classification": r.classification.to_dict() if r.classification else None,
+        "layout": layout,
+        "moves": [{**_move(pm, plan, _equipment_frames(lc)), "robot": pm.robot} for pm in plan.moves],
         "joint_names": robot.joint_names,
         "prismatic": robot.prismatic,
         "operations": [
@@ -293,17 +334,42 @@ def result_dict(r: CellResult) -> dict[str, Any]:
             if hasattr(s, "action")
         ],
         "fitness": fitness(r),
-        "petri": r.verification.to_dict() if hasattr(r.verification, "to_dict") else {},
-        "timing": {
-            **(r.timing.to_dict() if r.timing is not None else {}),
-            "scenes": [s.to_dict() for s in r.scenes],
+        "petri": {
+            **(r.verification.to_dict() if hasattr(r.verification, "to_dict") else {}),
+            "transfer_zones_exclusive": {},
         },
+        "timing": _timing_dict(r, rid),
         "branches": [b.to_dict() for b in plan.branches],
         "warnings": plan.warnings,
         "notes": plan.notes,
         "info": plan.info,
         "failures": [f.to_dict() for f in plan.failures],
         "phases_ms": r.phases_ms,
+        "stations": [],
+    }
+
+
+def _timing_dict(r: CellResult, rid: str) -> dict[str, Any]:
+    """The timing keys of a several-robot cell: ``robots`` by id (no separate ``robot``),
+    ``station_cycle_times``, the scene comparison."""
+    t = r.timing.to_dict() if r.timing is not None else {"error": "the cycle could not be timed"}
+    robot = t.pop("robot", None)
+    ct = t.get("cycle_time")
+    return {
+        **t,
+        "robots": {rid: robot} if robot is not None else {},
+        "station_cycle_times": {rid: ct} if ct is not None else {},
+        "stations": [
+            {
+                "robot": rid,
+                "scene": r.scene,
+                "machines": list(r.loaded.cell.route),
+                "takes_from": r.loaded.cell.input,
+                "puts_into": r.loaded.cell.output,
+                "cycle_time_alone": ct,
+            }
+        ],
+        "scenes": [s.to_dict() for s in r.scenes],
     }
 
 

@@ -12,6 +12,9 @@ robot steps — operations at equipment (take, put, load, unload) and the moves 
   there: take a blank (G1) → at M1 unload with the free gripper and load the blank →
   at M2 the same → … → put the finished part in the output store → back to the input.
 
+A last machine with its own ``unloader`` (a catcher, fig. 16.6) is only loaded by the
+robot, and a first machine with a ``loader`` only unloaded: those operations drop out.
+
 Every step names its gripper and what the gripper holds after it, so the planner can
 set the payload of each move (loaded or empty) and the Petri-net generator can build
 the net module by module.
@@ -81,11 +84,22 @@ class ServiceCycle:
         return [s for s in self.steps if isinstance(s, Move)]
 
 
+def _devices(c: Cell) -> tuple[bool, bool]:
+    """Whether the first machine loads itself and the last one unloads itself (fig. 16.6)."""
+    eq = {e.id: e for e in c.equipment}
+    return eq[c.route[0]].loader is not None, eq[c.route[-1]].unloader is not None
+
+
 def _ops_one_gripper(c: Cell, storage: str | None) -> list[tuple[Action, str, str]]:
     m, inc = c.route, c.incoming
-    ops: list[tuple[Action, str, str]] = [("unload", m[-1], m[-1]), ("put", c.output, m[-1])]
+    self_loads, self_unloads = _devices(c)
+    ops: list[tuple[Action, str, str]] = (
+        [] if self_unloads else [("unload", m[-1], m[-1]), ("put", c.output, m[-1])]
+    )
     for j in range(len(m) - 2, -1, -1):
         ops += [("unload", m[j], m[j]), ("load", m[j + 1], m[j])]
+    if self_loads:
+        return ops
     if storage is None:
         ops += [("take", c.input, inc), ("load", m[0], inc)]
     else:
@@ -145,10 +159,19 @@ def _two_grippers(c: Cell) -> ServiceCycle:
         hold[grip] = None if action in ("put", "load") else ("blank" if item == "blank" else "part")
         ops.append(Operation(action, eq, grip, tuple(hold.items()), item=item))
 
-    op("take", c.input, g[0], c.incoming)
-    carrying, item = g[0], c.incoming
-    for mach in c.route:
+    self_loads, self_unloads = _devices(c)
+    route = list(c.route)
+    if self_loads:  # the first machine is loaded by its own device: start by unloading it
+        op("unload", route[0], g[0], route[0])
+        carrying, item = g[0], route.pop(0)
+    else:
+        op("take", c.input, g[0], c.incoming)
+        carrying, item = g[0], c.incoming
+    for k, mach in enumerate(route):
         free = g[1] if carrying == g[0] else g[0]
+        if self_unloads and k == len(route) - 1:
+            op("load", mach, carrying, item)  # its catcher unloads it
+            return ServiceCycle("two_grippers", _with_moves(ops))
         op("unload", mach, free, mach)
         op("load", mach, carrying, item)
         carrying, item = free, mach

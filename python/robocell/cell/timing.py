@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from robocell.cell.description import Cell
@@ -132,10 +132,27 @@ class Timing:
     gantt_window: tuple[float, float]
     gantt: list[Segment]
     warnings: list[str] = field(default_factory=list)
+    #: The robot's row name in the Gantt chart and the per-resource dicts.
+    robot_row: str = ROBOT
 
     def segments(self, resource: str) -> list[Segment]:
         """The Gantt segments of one resource, in time order."""
         return [s for s in self.gantt if s.resource == resource]
+
+    def renamed(self, robot_row: str) -> Timing:
+        """The same timing with the robot's row called ``robot_row`` (``robot R1``: the
+        several-robot cells' name, so one script reads both kinds of result)."""
+
+        def name(k: str | None) -> str | None:
+            return robot_row if k == self.robot_row else k
+
+        return replace(
+            self,
+            robot_row=robot_row,
+            circuits={str(name(k)): v for k, v in self.circuits.items()},
+            bottleneck=name(self.bottleneck),
+            gantt=[replace(g, resource=str(name(g.resource))) for g in self.gantt],
+        )
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -148,10 +165,10 @@ class Timing:
             "robot": self.robot.to_dict(),
             "machines": {m: t.to_dict() for m, t in self.machines.items()},
             "utilization": {
-                ROBOT: self.robot.utilization,
+                self.robot_row: self.robot.utilization,
                 **{m: t.utilization for m, t in self.machines.items()},
             },
-            "idle": {ROBOT: self.robot.waiting, **{m: t.idle for m, t in self.machines.items()}},
+            "idle": {self.robot_row: self.robot.waiting, **{m: t.idle for m, t in self.machines.items()}},
             "circuits": dict(self.circuits),
             "bottleneck": self.bottleneck,
             "cycles_shown": self.cycles_shown,
@@ -159,6 +176,15 @@ class Timing:
             "gantt": [s.to_dict() for s in self.gantt],
             "warnings": list(self.warnings),
         }
+
+
+def parts_per_cycle(cell: Cell, cycle: ServiceCycle) -> int:
+    """Finished parts per cycle: puts into the output, or loads of the last machine when
+    its own unloader takes the part out of the cell (fig. 16.6)."""
+    out = next((e for e in cell.equipment if e.id == cell.output), None)
+    if out is not None and out.kind == "machine" and out.unloader is not None:
+        return sum(1 for s in cycle.operations if s.action == "load" and s.equipment == cell.output)
+    return sum(1 for s in cycle.operations if s.action == "put" and s.equipment == cell.output)
 
 
 def _close(a: float, b: float) -> bool:
@@ -185,6 +211,12 @@ def _circuits(cell: Cell, cycle: ServiceCycle, cn: CellNet) -> dict[str, float]:
             for i, s in enumerate(steps)
             if isinstance(s, Operation) and s.equipment == mid and s.action in ("unload", "take")
         ]
+        if len(loads) == 1 and not unloads and eq[mid].unloader is not None:
+            # free → load (robot) → working → machining → done → its own unloader → free
+            total = d[loads[0]] + eq[mid].processing_time + eq[mid].device_time
+            tokens = sum(m0.get(f"{mid}_{k}", 0) for k in ("free", "working", "done"))
+            out[mid] = total / max(tokens, 1)
+            continue
         if len(loads) != 1 or len(unloads) != 1:
             continue
         l_, u = loads[0], unloads[0]
@@ -248,7 +280,7 @@ def time_cycle(
 
     robot = robot_time(cycle, t_cycle)
     machines = machine_times(cell, cycle, t_cycle)
-    parts = sum(1 for s in cycle.operations if s.action == "put" and s.equipment == cell.output)
+    parts = parts_per_cycle(cell, cycle)
     circuits = _circuits(cell, cycle, cn)
     best = max(circuits, key=lambda k: circuits[k])
     bottleneck = best if _close(circuits[best], t_cycle) else None
