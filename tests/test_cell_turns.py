@@ -177,3 +177,19 @@ def test_each_move_turn_is_in_result_json(demo_cycle, tmp_path):
     data = json.loads(json.dumps(res.to_dict()))
     for m, pm in zip(data["moves"], res.plan.moves, strict=True):
         assert m["turn"] == pytest.approx(list(pm.turn))
+
+
+def test_straight_departures_follow_the_chosen_turns_without_jumps():
+    res = plan_cell(DEMO)
+    seen = 0
+    for pm in res.plan.moves:
+        for v in pm.variants:
+            if not v.label.startswith("straight"):
+                continue
+            seen += 1
+            # the tracked segments start and end at the move's points with their turns
+            assert np.allclose(v.q[0], pm.points[0].q, atol=1e-6)
+            assert np.allclose(v.q[-1], pm.points[3].q, atol=1e-4)
+            steps = np.abs(np.diff(v.q, axis=0)).max()
+            assert steps < 1.0, (pm.move.label, steps)  # no 2π (or π) jump anywhere along it
+    assert seen == len(res.plan.moves)
