@@ -279,12 +279,12 @@ impl Instance {
 }
 
 /// The cell of the additive model of Sethi et al. (1992): stations on a line, travel
-/// |i − j|·δ (storage positions beside M_1, δ from it), pick = place = ε.
+/// |i − j|·δ (storage positions beside M_1, δ/4 to the side of it), pick = place = ε.
 pub fn additive(processing: &[f64], delta: f64, epsilon: f64, storage: usize) -> Result<Instance> {
     let m = processing.len();
     let n = m + 2 + storage;
     let pos = |s: usize| if s < m + 2 { s as f64 } else { 1.0 };
-    let lateral = |s: usize| if s < m + 2 { 0.0 } else { delta };
+    let lateral = |s: usize| if s < m + 2 { 0.0 } else { 0.25 * delta };
     let travel = |i: usize, j: usize| {
         if i == j {
             0.0
@@ -302,6 +302,7 @@ pub fn additive(processing: &[f64], delta: f64, epsilon: f64, storage: usize) ->
         pick: vec![epsilon; n],
         place: vec![epsilon; n],
         grippers: 1,
+        storage,
         ..InstanceInput::default()
     })
 }

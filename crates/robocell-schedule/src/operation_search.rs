@@ -194,7 +194,7 @@ impl<'a> Dfs<'a> {
             self.leaf(ranking);
         }
         let depth = self.ops.len();
-        if buf.len() <= depth {
+        while buf.len() <= depth {
             buf.push(Vec::new());
         }
         let mut kids = std::mem::take(&mut buf[depth]);

@@ -203,3 +203,38 @@ fn impossible_sequence_is_infeasible() {
     assert!(!e.feasible());
     assert!(e.infeasible.unwrap().contains("needs"));
 }
+
+/// A cell with general (non-additive) travel where a 2-unit cycle beats every 1-unit
+/// cycle (found by scanning seeded random cells; Brauner 2008 on k-unit cycles): the
+/// search reports it, it beats all six 1-unit orders, and the simulated regime agrees.
+#[test]
+fn two_unit_cycle_beats_every_one_unit_cycle() {
+    let c = random_cell(2_446_984, 3, 1, 0);
+    let out = optimal_cycle(&c, &Options { units: 2, ..opts(5) }).unwrap();
+    assert!(out.exact, "{:?}", out.reason);
+    let best = &out.ranked[0];
+    assert_eq!(best.units, 2);
+    let one = brute_force(&c)[0];
+    assert!(best.cycle_time < one - 0.05, "2-unit {} vs 1-unit {one}", best.cycle_time);
+    let period = evaluate(&c, &best.ops).period;
+    assert!(close(period / 2.0, best.cycle_time));
+    let sim = common::simulated_period(&c, &best.ops);
+    assert!((sim - period).abs() < 1e-7 * period, "sim {sim} vs {period}");
+    assert!(out.lower_bound <= best.cycle_time + 1e-9);
+}
+
+/// Where 1-unit cycles are optimal (additive two- and three-machine cells: Sethi et al.
+/// 1992, Crama & van de Klundert 1997) no 2-unit cycle is reported.
+#[test]
+fn two_unit_cycles_not_reported_when_not_better() {
+    for seed in 0..12u64 {
+        let mut rng = robocell_schedule::local_search::SplitMix::new(seed);
+        let m = 2 + seed as usize % 2;
+        let p: Vec<f64> = (0..m).map(|_| common::uniform(&mut rng, 0.0, 20.0)).collect();
+        let c = additive(&p, 1.0, 0.3, 0).unwrap();
+        let out = optimal_cycle(&c, &Options { units: 2, ..opts(10) }).unwrap();
+        assert!(out.exact);
+        assert!(out.ranked.iter().all(|r| r.units == 1), "seed {seed}");
+        assert!(close(out.ranked[0].cycle_time, brute_force(&c)[0]));
+    }
+}
