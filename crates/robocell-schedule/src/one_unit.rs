@@ -46,6 +46,7 @@ pub struct OneUnitEvaluator {
     mark: Vec<u8>,
     stack: Vec<usize>,
     tol: f64,
+    iterations: usize,
 }
 
 impl OneUnitEvaluator {
@@ -83,12 +84,18 @@ impl OneUnitEvaluator {
             mark: vec![0; n],
             stack: Vec::with_capacity(n),
             tol: 1e-12 * inst.time_scale() * (n as f64 + 1.0),
+            iterations: 0,
         }
     }
 
     /// Number of machines.
     pub fn m(&self) -> usize {
         self.m
+    }
+
+    /// Policy iterations of the last evaluation.
+    pub fn iterations(&self) -> usize {
+        self.iterations
     }
 
     /// Cycle time of the 1-unit cycle `order` (a permutation of 0 … m; any rotation), s.
@@ -136,10 +143,12 @@ impl OneUnitEvaluator {
     /// Howard's policy iteration for the maximum cycle ratio of the built graph.
     fn howard(&mut self) -> f64 {
         let n = self.n;
-        for v in 0..n {
-            self.policy[v] = u8::from(self.deg[v] == 2 && self.w[v][1] > self.w[v][0]);
-        }
+        // Start from the robot's own cycle (every node on its chain edge): one policy
+        // cycle, and in practice two or three improvements to the optimum.
+        self.policy.iter_mut().for_each(|p| *p = 0);
+        self.iterations = 0;
         for _ in 0..(10 * n + 10) {
+            self.iterations += 1;
             self.values();
             if !self.improve() {
                 break;
