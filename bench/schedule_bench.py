@@ -77,10 +77,15 @@ def main() -> None:
     t_eval, ev = timed(lambda: evaluate_cycle(order, **c8), 2000)
     t_sim, sim = timed(lambda: simulate(c8, order), 20)
     print(f"evaluate one cycle m=8      {t_eval * 1e6:9.1f} µs  (T = {ev.cycle_time:.4f} s, with schedule)")
-    print(f"plain Python simulation     {t_sim * 1e6:9.1f} µs  (T ≈ {sim:.4f} s)  ratio {t_sim / t_eval:.0f}×")
+    print(
+        f"plain Python simulation     {t_sim * 1e6:9.1f} µs  (T ≈ {sim:.4f} s)  ratio {t_sim / t_eval:.0f}×"
+    )
     for m in (8, 10):
         t, r = timed(lambda m=m: optimal_cycle(**cell(m, m), top=1), 3)
-        print(f"exact optimum m={m:<2}          {t:9.4f} s   exact={r.exact} nodes={r.nodes} T={r.cycle_time:.4f}")
+        print(
+            f"exact optimum m={m:<2}          {t:9.4f} s   exact={r.exact} nodes={r.nodes} "
+            f"T={r.cycle_time:.4f}"
+        )
     c3 = cell(3, 3)
     t, r = timed(lambda: optimal_cycle(**c3, grippers=2, swap=0.3, top=1), 1)
     print(f"two grippers m=3            {t:9.4f} s   exact={r.exact} nodes={r.nodes} T={r.cycle_time:.4f}")

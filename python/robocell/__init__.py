@@ -13,7 +13,7 @@ from robocell._native import __version__
 from robocell.errors import ConvergenceError, InputError, LimitError, ModelError, RobocellError
 from robocell.robot import Robot
 
-_SUBPACKAGES = ("cell", "dynamics", "ik", "motion", "parallel", "petri", "urdf")
+_SUBPACKAGES = ("cell", "dynamics", "ik", "motion", "parallel", "petri", "schedule", "urdf")
 
 
 def __getattr__(name: str) -> object:

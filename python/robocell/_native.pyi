@@ -316,6 +316,43 @@ def petri_isomorphic(a: PetriNet, b: PetriNet, max_states: int = 1_000_000, budg
 
 # ---- end petri ----
 
+# ---- schedule ----
+# Robotic-cell scheduling (crates/robocell-py/src/schedule.rs); wrapped by robocell.schedule.
+from typing import Any as _AnySchedule
+
+def schedule_optimal(
+    processing: list[float],
+    travel_empty: list[list[float]],
+    travel_loaded: _AnySchedule,
+    pick: list[float],
+    place: list[float],
+    grippers: int = 1,
+    storage: int = 0,
+    k: int = 1,
+    top: int = 10,
+    no_wait: list[bool] | None = None,
+    swap: float = 0.0,
+    max_seconds: float = 60.0,
+    max_nodes: int = 50_000_000,
+    seed: int = 0,
+) -> str: ...
+def schedule_evaluate(
+    order: list[int] | None,
+    operations: list[tuple[str, int, int]] | None,
+    processing: list[float],
+    travel_empty: list[list[float]],
+    travel_loaded: _AnySchedule,
+    pick: list[float],
+    place: list[float],
+    grippers: int = 1,
+    storage: int = 0,
+    no_wait: list[bool] | None = None,
+    swap: float = 0.0,
+) -> str: ...
+def schedule_textbook(m: int, grippers: int = 1, storage: int = 0) -> list[tuple[str, list[tuple[str, int, int]]]]: ...
+
+# ---- end schedule ----
+
 # ---- robot ----
 # Robot model, FK, Jacobians, structure (crates/robocell-py/src/robot.rs); wrapped by robocell.Robot.
 import numpy as _np_robot

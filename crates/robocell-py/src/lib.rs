@@ -18,6 +18,7 @@ mod motion;
 mod parallel;
 mod petri;
 mod robot;
+mod schedule;
 
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -28,5 +29,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     motion::register(m)?;
     parallel::register(m)?;
     petri::register(m)?;
+    schedule::register(m)?;
     Ok(())
 }

@@ -16,7 +16,11 @@ fn cell(seed: u64, m: usize) -> Instance {
     let n = m + 2;
     let mut matrix = |lo: f64, hi: f64| -> Vec<Vec<f64>> {
         (0..n)
-            .map(|i| (0..n).map(|j| if i == j { 0.0 } else { u(lo, hi) }).collect())
+            .map(|i| {
+                (0..n)
+                    .map(|j| if i == j { 0.0 } else { u(lo, hi) })
+                    .collect()
+            })
             .collect()
     };
     let empty = matrix(0.5, 4.0);
@@ -39,9 +43,13 @@ fn bench(c: &mut Criterion) {
     let inst = cell(8, 8);
     let order = [0, 8, 3, 6, 1, 7, 2, 5, 4];
     let mut fast = OneUnitEvaluator::new(&inst);
-    c.bench_function("one_unit_m8", |b| b.iter(|| fast.cycle_time(black_box(&order))));
+    c.bench_function("one_unit_m8", |b| {
+        b.iter(|| fast.cycle_time(black_box(&order)))
+    });
     let ops = ops_from_order(&order);
-    c.bench_function("event_graph_m8", |b| b.iter(|| evaluate(&inst, black_box(&ops))));
+    c.bench_function("event_graph_m8", |b| {
+        b.iter(|| evaluate(&inst, black_box(&ops)))
+    });
     let opts = Options {
         top: 1,
         ..Options::default()

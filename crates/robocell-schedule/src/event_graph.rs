@@ -152,10 +152,7 @@ impl EventGraph {
             }
             let i = op.station;
             // The next operation at machine i after l (cyclically) is its unload.
-            let Some(u) = (1..=n)
-                .map(|d| (l + d) % n)
-                .find(|&u| ops[u].station == i)
-            else {
+            let Some(u) = (1..=n).map(|d| (l + d) % n).find(|&u| ops[u].station == i) else {
                 continue;
             };
             let h = i32::from(u <= l);
@@ -242,7 +239,7 @@ fn cycle_through(g: &EventGraph, parent: &[Option<usize>], v: usize) -> Vec<usiz
     cycle
 }
 
-fn explain_infeasible(g: &EventGraph, inst: &Instance, cycle: &[usize], tokens: i32) -> String {
+fn explain_infeasible(g: &EventGraph, cycle: &[usize], tokens: i32) -> String {
     let machines: Vec<String> = cycle
         .iter()
         .filter_map(|&e| match g.edges[e].kind {
@@ -256,7 +253,6 @@ fn explain_infeasible(g: &EventGraph, inst: &Instance, cycle: &[usize], tokens: 
         format!("no-wait {}", machines.join(", "))
     };
     let w: f64 = cycle.iter().map(|&e| g.edges[e].weight).sum();
-    let _ = inst;
     if tokens == 0 {
         format!(
             "{names}: the robot needs {:.6} s more between loading and unloading than the \
@@ -293,7 +289,7 @@ pub fn evaluate_graph(inst: &Instance, g: &EventGraph) -> Evaluation {
                 let w: f64 = cycle.iter().map(|&e| g.edges[e].weight).sum();
                 let h: i32 = cycle.iter().map(|&e| g.edges[e].tokens).sum();
                 if h <= 0 {
-                    let reason = explain_infeasible(g, inst, &cycle, h);
+                    let reason = explain_infeasible(g, &cycle, h);
                     return Evaluation::infeasible(g.units, reason);
                 }
                 let next = w / f64::from(h);

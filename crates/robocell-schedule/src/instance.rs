@@ -185,17 +185,17 @@ impl Instance {
         let rows = match given {
             LoadedTravel::Matrix(rows) => rows,
             LoadedTravel::Adjacent(v) => {
-            check_vector(
-                "travel_loaded",
-                v,
-                m + 1,
-                "m + 1 moves i → i + 1, or an (n, n) matrix",
-            )?;
-            let mut flat = empty.to_vec();
-            for (i, &x) in v.iter().enumerate() {
-                flat[i * n + i + 1] = x;
-            }
-            return Ok(flat);
+                check_vector(
+                    "travel_loaded",
+                    v,
+                    m + 1,
+                    "m + 1 moves i → i + 1, or an (n, n) matrix",
+                )?;
+                let mut flat = empty.to_vec();
+                for (i, &x) in v.iter().enumerate() {
+                    flat[i * n + i + 1] = x;
+                }
+                return Ok(flat);
             }
         };
         check_matrix("travel_loaded", rows, n, stations)

@@ -51,7 +51,7 @@ impl Budget {
             self.stopped = Some(format!("node limit {} reached", self.limits.max_nodes));
             return false;
         }
-        if self.nodes % 1024 == 0 && self.seconds() > self.limits.max_seconds {
+        if self.nodes.is_multiple_of(1024) && self.seconds() > self.limits.max_seconds {
             self.stopped = Some(format!("time limit {} s reached", self.limits.max_seconds));
             return false;
         }

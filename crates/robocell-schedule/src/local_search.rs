@@ -64,14 +64,17 @@ fn greedy(inst: &Instance, first: usize) -> Vec<usize> {
     let mut free: Vec<usize> = (1..=m).filter(|&a| a != first).collect();
     while !free.is_empty() {
         let b = order[order.len() - 1];
-        let (k, _) = free.iter().enumerate().fold((0, f64::INFINITY), |best, (k, &a)| {
-            let d = inst.empty(b + 1, a);
-            if d < best.1 {
-                (k, d)
-            } else {
-                best
-            }
-        });
+        let (k, _) = free
+            .iter()
+            .enumerate()
+            .fold((0, f64::INFINITY), |best, (k, &a)| {
+                let d = inst.empty(b + 1, a);
+                if d < best.1 {
+                    (k, d)
+                } else {
+                    best
+                }
+            });
         order.push(free.remove(k));
     }
     order

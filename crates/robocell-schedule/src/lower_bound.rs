@@ -54,7 +54,11 @@ pub fn robot_routes(inst: &Instance) -> Vec<Vec<f64>> {
 fn travel_routes(inst: &Instance) -> Vec<Vec<f64>> {
     let n = inst.n();
     let mut d: Vec<Vec<f64>> = (0..n)
-        .map(|i| (0..n).map(|j| if i == j { 0.0 } else { any_move(inst, i, j) }).collect())
+        .map(|i| {
+            (0..n)
+                .map(|j| if i == j { 0.0 } else { any_move(inst, i, j) })
+                .collect()
+        })
         .collect();
     for k in 0..n {
         for i in 0..n {
@@ -122,9 +126,7 @@ fn robot_any(inst: &Instance, k: usize) -> f64 {
 /// cheapest empty move to another activity's pick, s.
 pub fn robot_one_gripper(inst: &Instance) -> f64 {
     let m = inst.m();
-    (0..=m)
-        .map(|a| inst.activity(a) + min_next(inst, a))
-        .sum()
+    (0..=m).map(|a| inst.activity(a) + min_next(inst, a)).sum()
 }
 
 /// Cheapest empty move after A_a to the pick of another activity, s.

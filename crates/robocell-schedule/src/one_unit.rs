@@ -21,7 +21,6 @@
 
 use crate::instance::Instance;
 
-
 /// Reusable workspace for evaluating many orders of one cell without allocating.
 #[derive(Debug, Clone)]
 pub struct OneUnitEvaluator {

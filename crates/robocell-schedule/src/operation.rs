@@ -74,7 +74,7 @@ pub fn ops_from_order(order: &[usize]) -> Vec<Op> {
 /// Check an activity order: each of A_0 … A_m exactly `k` times (k = len / (m + 1)).
 pub fn check_order(order: &[usize], m: usize) -> Result<usize> {
     let n = m + 1;
-    if order.is_empty() || order.len() % n != 0 {
+    if order.is_empty() || !order.len().is_multiple_of(n) {
         return Err(ScheduleError::input(
             "order",
             format!(
@@ -234,7 +234,11 @@ fn play(
                 if state.slots[g] != Slot::Empty {
                     return Err(format!("{}: the gripper already holds a part", what()));
                 }
-                let content = if s == 0 { Slot::Part(0) } else { state.slots[s] };
+                let content = if s == 0 {
+                    Slot::Part(0)
+                } else {
+                    state.slots[s]
+                };
                 if content == Slot::Empty {
                     return Err(format!("{}: the station is empty", what()));
                 }
@@ -254,13 +258,19 @@ fn play(
                 if s != out && state.slots[s] != Slot::Empty {
                     return Err(format!("{}: the station is occupied", what()));
                 }
-                let needed = if s == out { Some(m) } else if s <= m { Some(s - 1) } else { None };
+                let needed = if s == out {
+                    Some(m)
+                } else if s <= m {
+                    Some(s - 1)
+                } else {
+                    None
+                };
                 match (needed, part) {
                     (Some(need), Slot::Part(st)) if st != need => {
                         return Err(format!(
-                            "{}: the part has been through {st} machine(s), the station needs {need}",
-                            what()
-                        ))
+                        "{}: the part has been through {st} machine(s), the station needs {need}",
+                        what()
+                    ))
                     }
                     (Some(_), Slot::Unknown) if strict => {
                         return Err(format!("{}: the part never reaches a machine", what()))
@@ -273,7 +283,12 @@ fn play(
                 }
             }
         }
-        held.push(state.slots[n..].iter().filter(|&&c| c != Slot::Empty).count());
+        held.push(
+            state.slots[n..]
+                .iter()
+                .filter(|&&c| c != Slot::Empty)
+                .count(),
+        );
     }
     Ok(held)
 }
@@ -291,9 +306,12 @@ pub fn trace(inst: &Instance, ops: &[Op]) -> std::result::Result<Trace, String> 
             slots: start.slots.clone(),
         };
         play(inst, ops, &mut state, false)?;
-        if state.slots.iter().zip(&start.slots).any(|(a, b)| {
-            (*a == Slot::Empty) != (*b == Slot::Empty)
-        }) {
+        if state
+            .slots
+            .iter()
+            .zip(&start.slots)
+            .any(|(a, b)| (*a == Slot::Empty) != (*b == Slot::Empty))
+        {
             return Err("not a cycle: after one pass the cell is not in its starting state".into());
         }
         start = state;

@@ -106,7 +106,11 @@ impl<'a> Dfs<'a> {
     fn apply(&mut self, op: Op) -> (Occ, Option<usize>, Option<usize>) {
         let inst = self.inst;
         let (s, g) = (op.station, op.gripper);
-        let occ_before = if inst.is_machine(s) { self.occ[s] } else { Occ::Unknown };
+        let occ_before = if inst.is_machine(s) {
+            self.occ[s]
+        } else {
+            Occ::Unknown
+        };
         let hold_before = self.hold[g];
         let store_before = if inst.is_storage(s) {
             self.store[self.storage_index(s)]
@@ -180,7 +184,7 @@ impl<'a> Dfs<'a> {
         }
         let ops = canonical(self.inst, &self.ops);
         let half = ops.len() / 2;
-        if self.k == 2 && ops.len() % 2 == 0 && ops[..half] == ops[half..] {
+        if self.k == 2 && ops.len().is_multiple_of(2) && ops[..half] == ops[half..] {
             return; // a 1-unit cycle done twice, not a 2-unit cycle
         }
         let ev = event_graph::evaluate(self.inst, &ops);
@@ -189,7 +193,13 @@ impl<'a> Dfs<'a> {
         }
     }
 
-    fn dfs(&mut self, robot: f64, ranking: &mut Ranking, budget: &mut Budget, buf: &mut Vec<Vec<Op>>) {
+    fn dfs(
+        &mut self,
+        robot: f64,
+        ranking: &mut Ranking,
+        budget: &mut Budget,
+        buf: &mut Vec<Vec<Op>>,
+    ) {
         if self.required_done() {
             self.leaf(ranking);
         }
@@ -206,7 +216,8 @@ impl<'a> Dfs<'a> {
             if !budget.tick() {
                 break;
             }
-            let t = robot + event_graph::duration(self.inst, &prev)
+            let t = robot
+                + event_graph::duration(self.inst, &prev)
                 + transfer_time(self.inst, &prev, &op, held);
             let bound = self.static_bound.max((t + self.remaining) / k);
             if bound >= ranking.threshold() - self.tol {
@@ -240,7 +251,7 @@ pub fn canonical(inst: &Instance, ops: &[Op]) -> Vec<Op> {
                 o
             })
             .collect();
-        if best.as_ref().map_or(true, |b| cand < *b) {
+        if best.as_ref().is_none_or(|b| cand < *b) {
             best = Some(cand);
         }
     }
@@ -248,7 +259,10 @@ pub fn canonical(inst: &Instance, ops: &[Op]) -> Vec<Op> {
 }
 
 /// Every initial content of the second gripper and the storage positions.
-fn initial_contents(inst: &Instance) -> Vec<(Vec<Option<usize>>, Vec<Option<usize>>)> {
+/// Contents of some places that hold one part: nothing or a part's stage.
+type Contents = Vec<Option<usize>>;
+
+fn initial_contents(inst: &Instance) -> Vec<(Contents, Contents)> {
     let m = inst.m();
     let choices: Vec<Option<usize>> = std::iter::once(None).chain((0..=m).map(Some)).collect();
     let places = inst.grippers() - 1 + inst.storage();

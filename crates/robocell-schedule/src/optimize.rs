@@ -101,13 +101,21 @@ fn named_scenes(inst: &Instance, ranking: &mut Ranking) -> Vec<Named> {
 }
 
 /// One-gripper 1-unit cycles: exact search or local search. Returns (complete, note).
-fn one_gripper(inst: &Instance, seed: u64, ranking: &mut Ranking, budget: &mut Budget) -> (bool, String) {
+fn one_gripper(
+    inst: &Instance,
+    seed: u64,
+    ranking: &mut Ranking,
+    budget: &mut Budget,
+) -> (bool, String) {
     let m = inst.m();
     if m <= EXACT_MAX_M {
         if branch_bound::search(inst, ranking, budget) {
             return (true, String::new());
         }
-        let why = budget.stopped().unwrap_or("a limit was reached").to_string();
+        let why = budget
+            .stopped()
+            .unwrap_or("a limit was reached")
+            .to_string();
         let mut rest = Budget::new(budget.follow_up());
         local_search::search(inst, seed, 20 * m, ranking, &mut rest);
         budget.nodes += rest.nodes;
@@ -128,13 +136,19 @@ fn check(opts: &Options) -> Result<()> {
     if !(1..=2).contains(&opts.units) {
         return Err(ScheduleError::input(
             "k",
-            format!("= {}; 1-unit and 2-unit cycles are searched (k = 1 or 2)", opts.units),
+            format!(
+                "= {}; 1-unit and 2-unit cycles are searched (k = 1 or 2)",
+                opts.units
+            ),
         ));
     }
     if opts.top == 0 {
         return Err(ScheduleError::input("top", "must be ≥ 1"));
     }
-    if !(opts.limits.max_seconds > 0.0) || !opts.limits.max_seconds.is_finite() {
+    if opts.limits.max_seconds.is_nan()
+        || opts.limits.max_seconds <= 0.0
+        || !opts.limits.max_seconds.is_finite()
+    {
         return Err(ScheduleError::input(
             "max_seconds",
             format!("= {}; must be a finite time > 0 s", opts.limits.max_seconds),
@@ -205,7 +219,11 @@ pub fn optimal_cycle(inst: &Instance, opts: &Options) -> Result<Outcome> {
         ranked,
         lower_bound: if exact { best } else { bound.min(best) },
         exact,
-        reason: if exact { None } else { Some(reasons.join("; ")) },
+        reason: if exact {
+            None
+        } else {
+            Some(reasons.join("; "))
+        },
         method,
         nodes: budget.nodes,
         seconds: budget.seconds(),

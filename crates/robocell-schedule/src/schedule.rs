@@ -153,7 +153,10 @@ fn machine(inst: &Instance, g: &EventGraph, start: &[f64], t: f64, i: usize) -> 
         if op.station != i || op.action != Action::Load {
             continue;
         }
-        let Some(u) = (1..=n).map(|d| (l + d) % n).find(|&u| g.ops[u].station == i) else {
+        let Some(u) = (1..=n)
+            .map(|d| (l + d) % n)
+            .find(|&u| g.ops[u].station == i)
+        else {
             continue;
         };
         let tl = start[l];

@@ -24,13 +24,25 @@ fn act(c: &Instance, i: usize) -> f64 {
 #[test]
 fn sethi_two_machine_additive_closed_forms() {
     let (d, e) = (1.5, 0.4);
-    for (p1, p2) in [(0.0, 0.0), (3.0, 9.0), (12.0, 2.0), (20.0, 25.0), (5.0, 5.0)] {
+    for (p1, p2) in [
+        (0.0, 0.0),
+        (3.0, 9.0),
+        (12.0, 2.0),
+        (20.0, 25.0),
+        (5.0, 5.0),
+    ] {
         let c = additive(&[p1, p2], d, e, 0).unwrap();
         let s1 = 6.0 * d + 6.0 * e + p1 + p2;
         let s2 = f64::max(6.0 * e + 8.0 * d, f64::max(p1, p2) + 4.0 * e + 4.0 * d);
         let mut fast = OneUnitEvaluator::new(&c);
-        assert!(close(fast.cycle_time(&[0, 1, 2]), s1), "S1 at p = ({p1}, {p2})");
-        assert!(close(fast.cycle_time(&[0, 2, 1]), s2), "S2 at p = ({p1}, {p2})");
+        assert!(
+            close(fast.cycle_time(&[0, 1, 2]), s1),
+            "S1 at p = ({p1}, {p2})"
+        );
+        assert!(
+            close(fast.cycle_time(&[0, 2, 1]), s2),
+            "S2 at p = ({p1}, {p2})"
+        );
         assert!(close(evaluate(&c, &ops_from_order(&[0, 1, 2])).period, s1));
         assert!(close(evaluate(&c, &ops_from_order(&[0, 2, 1])).period, s2));
     }
@@ -70,10 +82,16 @@ fn fast_equals_event_graph_equals_simulation() {
             let f = fast.cycle_time(order);
             let ops = ops_from_order(order);
             let g = evaluate(&c, &ops).period;
-            assert!(close(f, g), "seed {seed} order {order:?}: fast {f} graph {g}");
+            assert!(
+                close(f, g),
+                "seed {seed} order {order:?}: fast {f} graph {g}"
+            );
             if checked % 7 == 0 {
                 let s = simulated_period(&c, &ops);
-                assert!((s - g).abs() <= 1e-7 * g, "seed {seed} {order:?}: sim {s} graph {g}");
+                assert!(
+                    (s - g).abs() <= 1e-7 * g,
+                    "seed {seed} {order:?}: sim {s} graph {g}"
+                );
             }
             checked += 1;
         });

@@ -42,10 +42,16 @@ fn branch_and_bound_matches_brute_force() {
         assert!(out.exact, "seed {seed}: {:?}", out.reason);
         let got: Vec<f64> = out.ranked.iter().map(|r| r.cycle_time).collect();
         for (k, (a, b)) in got.iter().zip(&all).enumerate() {
-            assert!(close(*a, *b), "seed {seed} m {m} rank {k}: {a} vs brute {b}");
+            assert!(
+                close(*a, *b),
+                "seed {seed} m {m} rank {k}: {a} vs brute {b}"
+            );
         }
         assert_eq!(got.len(), all.len().min(5));
-        assert!(lower_bound::one_gripper(&c) <= all[0] + 1e-9, "bound above optimum");
+        assert!(
+            lower_bound::one_gripper(&c) <= all[0] + 1e-9,
+            "bound above optimum"
+        );
     }
 }
 
@@ -55,7 +61,9 @@ fn additive_bound_is_valid() {
     for seed in 0..30u64 {
         let mut rng = robocell_schedule::local_search::SplitMix::new(seed);
         let m = 2 + seed as usize % 5;
-        let p: Vec<f64> = (0..m).map(|_| common::uniform(&mut rng, 0.0, 30.0)).collect();
+        let p: Vec<f64> = (0..m)
+            .map(|_| common::uniform(&mut rng, 0.0, 30.0))
+            .collect();
         let c = additive(&p, 1.0, 0.5, 0).unwrap();
         let best = brute_force(&c)[0];
         assert!(lower_bound::one_gripper(&c) <= best + 1e-9);
@@ -106,11 +114,25 @@ fn large_cell_local_search_is_seeded() {
 #[test]
 fn two_grippers_hand_computed() {
     let (d, e, th, p1) = (1.0, 0.5, 0.3, 20.0);
-    let c = additive(&[p1], d, e, 0).unwrap().with_grippers(2, th).unwrap();
+    let c = additive(&[p1], d, e, 0)
+        .unwrap()
+        .with_grippers(2, th)
+        .unwrap();
     let ops = textbook::two_grippers(1);
-    assert_eq!(ops, vec![Op::unload(0, 0), Op::unload(1, 1), Op::load(1, 0), Op::load(2, 1)]);
+    assert_eq!(
+        ops,
+        vec![
+            Op::unload(0, 0),
+            Op::unload(1, 1),
+            Op::load(1, 0),
+            Op::load(2, 1)
+        ]
+    );
     let t = evaluate(&c, &ops).period;
-    assert!(close(t, f64::max(4.0 * e + 4.0 * d + th, p1 + 2.0 * e + th)), "{t}");
+    assert!(
+        close(t, f64::max(4.0 * e + 4.0 * d + th, p1 + 2.0 * e + th)),
+        "{t}"
+    );
     let one = evaluate(&c, &ops_from_order(&[0, 1])).period;
     assert!(close(one, 4.0 * e + 4.0 * d + p1));
     let out = optimal_cycle(&c, &opts(5)).unwrap();
@@ -142,8 +164,13 @@ fn storage_scene_hand_computed_and_helps() {
     let c = additive(&[p1], d, e, 1).unwrap();
     let s = 3;
     let ops = textbook::one_gripper_storage(1);
-    let robot = 6.0 * e + c.loaded(0, s) + c.empty(s, 1) + c.loaded(1, 2) + c.empty(2, s)
-        + c.loaded(s, 1) + c.empty(1, 0);
+    let robot = 6.0 * e
+        + c.loaded(0, s)
+        + c.empty(s, 1)
+        + c.loaded(1, 2)
+        + c.empty(2, s)
+        + c.loaded(s, 1)
+        + c.empty(1, 0);
     let t = evaluate(&c, &ops).period;
     let part = p1 + 4.0 * e + c.loaded(1, 2) + c.empty(2, s) + c.loaded(s, 1);
     assert!(close(t, robot.max(part)), "{t} vs {}", robot.max(part));
@@ -169,7 +196,11 @@ fn no_wait_machine() {
     // Reverse: after loading M1 (p1 = 2 s) the robot serves M2 (waits up to 10 s).
     let rev = evaluate(&c, &ops_from_order(&[0, 2, 1]));
     assert!(!rev.feasible());
-    assert!(rev.infeasible.as_ref().unwrap().contains("M1"), "{:?}", rev.infeasible);
+    assert!(
+        rev.infeasible.as_ref().unwrap().contains("M1"),
+        "{:?}",
+        rev.infeasible
+    );
     let out = optimal_cycle(&c, &opts(5)).unwrap();
     assert!(out.exact);
     assert_eq!(out.ranked.len(), 1, "only the forward order is feasible");
@@ -198,7 +229,12 @@ fn no_wait_never_beats_free_pickup() {
 #[test]
 fn impossible_sequence_is_infeasible() {
     let c = additive(&[1.0, 1.0], 1.0, 0.1, 0).unwrap();
-    let ops = vec![Op::unload(0, 0), Op::load(2, 0), Op::unload(2, 0), Op::load(3, 0)];
+    let ops = vec![
+        Op::unload(0, 0),
+        Op::load(2, 0),
+        Op::unload(2, 0),
+        Op::load(3, 0),
+    ];
     let e = evaluate(&c, &ops);
     assert!(!e.feasible());
     assert!(e.infeasible.unwrap().contains("needs"));
@@ -210,16 +246,30 @@ fn impossible_sequence_is_infeasible() {
 #[test]
 fn two_unit_cycle_beats_every_one_unit_cycle() {
     let c = random_cell(2_446_984, 3, 1, 0);
-    let out = optimal_cycle(&c, &Options { units: 2, ..opts(5) }).unwrap();
+    let out = optimal_cycle(
+        &c,
+        &Options {
+            units: 2,
+            ..opts(5)
+        },
+    )
+    .unwrap();
     assert!(out.exact, "{:?}", out.reason);
     let best = &out.ranked[0];
     assert_eq!(best.units, 2);
     let one = brute_force(&c)[0];
-    assert!(best.cycle_time < one - 0.05, "2-unit {} vs 1-unit {one}", best.cycle_time);
+    assert!(
+        best.cycle_time < one - 0.05,
+        "2-unit {} vs 1-unit {one}",
+        best.cycle_time
+    );
     let period = evaluate(&c, &best.ops).period;
     assert!(close(period / 2.0, best.cycle_time));
     let sim = common::simulated_period(&c, &best.ops);
-    assert!((sim - period).abs() < 1e-7 * period, "sim {sim} vs {period}");
+    assert!(
+        (sim - period).abs() < 1e-7 * period,
+        "sim {sim} vs {period}"
+    );
     assert!(out.lower_bound <= best.cycle_time + 1e-9);
 }
 
@@ -230,9 +280,18 @@ fn two_unit_cycles_not_reported_when_not_better() {
     for seed in 0..12u64 {
         let mut rng = robocell_schedule::local_search::SplitMix::new(seed);
         let m = 2 + seed as usize % 2;
-        let p: Vec<f64> = (0..m).map(|_| common::uniform(&mut rng, 0.0, 20.0)).collect();
+        let p: Vec<f64> = (0..m)
+            .map(|_| common::uniform(&mut rng, 0.0, 20.0))
+            .collect();
         let c = additive(&p, 1.0, 0.3, 0).unwrap();
-        let out = optimal_cycle(&c, &Options { units: 2, ..opts(10) }).unwrap();
+        let out = optimal_cycle(
+            &c,
+            &Options {
+                units: 2,
+                ..opts(10)
+            },
+        )
+        .unwrap();
         assert!(out.exact);
         assert!(out.ranked.iter().all(|r| r.units == 1), "seed {seed}");
         assert!(close(out.ranked[0].cycle_time, brute_force(&c)[0]));

@@ -17,7 +17,11 @@ pub fn random_cell(seed: u64, m: usize, grippers: usize, storage: usize) -> Inst
     let n = m + 2 + storage;
     let matrix = |rng: &mut SplitMix, lo: f64, hi: f64| -> Vec<Vec<f64>> {
         (0..n)
-            .map(|i| (0..n).map(|j| if i == j { 0.0 } else { uniform(rng, lo, hi) }).collect())
+            .map(|i| {
+                (0..n)
+                    .map(|j| if i == j { 0.0 } else { uniform(rng, lo, hi) })
+                    .collect()
+            })
             .collect()
     };
     let empty = matrix(&mut rng, 0.5, 4.0);
