@@ -161,16 +161,29 @@ fn with_duration(spec: &SplineSpec, seg: usize, h: f64) -> SplineSpec {
     s
 }
 
+/// Per-segment least time by coordinate descent: each segment in turn is shortened as
+/// far as the limits allow, the others held. The descent depends on the order the
+/// segments are visited (shortening the first segment first leaves less room for the
+/// last), so it is run from the first segment forward and from the last backward and the
+/// shorter spline is kept — a move and its reverse then take the same time.
 fn scale_per_segment(start: Spline, vmax: &[f64], amax: &[f64]) -> Result<Spline> {
+    let m = start.n_segments();
+    let forward: Vec<usize> = (0..m).collect();
+    let backward: Vec<usize> = (0..m).rev().collect();
+    let a = descend(start.clone(), vmax, amax, &forward);
+    let b = descend(start, vmax, amax, &backward);
+    Ok(if b.duration() < a.duration() { b } else { a })
+}
+
+fn descend(start: Spline, vmax: &[f64], amax: &[f64], order: &[usize]) -> Spline {
     let mut best = start;
-    let m = best.n_segments();
     let ok = |s: &SplineSpec| -> Option<Spline> {
         let sp = Spline::plan(s.clone()).ok()?;
         (ratio(&sp, vmax, amax) <= 1.0).then_some(sp)
     };
     for _sweep in 0..50 {
         let before = best.duration();
-        for seg in 0..m {
+        for &seg in order {
             let spec = best.spec().clone();
             let h = spec.times[seg + 1] - spec.times[seg];
             // bracket: hi feasible (current), lo infeasible
@@ -208,5 +221,5 @@ fn scale_per_segment(start: Spline, vmax: &[f64], amax: &[f64]) -> Result<Spline
             break;
         }
     }
-    Ok(best)
+    best
 }

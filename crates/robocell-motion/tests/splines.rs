@@ -231,6 +231,25 @@ proptest! {
         let r = ratio(&s, &vm, &am);
         prop_assert!(r <= 1.0 && r > 1.0 - 1e-9, "ratio {}", r);
     }
+
+    #[test]
+    fn per_segment_scaling_takes_a_move_and_its_reverse_in_one_time(
+        (t, p) in (times_strategy(3), points_strategy(4, 2))
+    ) {
+        // the reverse move: points in reverse order, segment durations in reverse order
+        let mut rt = vec![t[0]];
+        for k in (0..t.len() - 1).rev() {
+            let last = *rt.last().unwrap();
+            rt.push(last + (t[k + 1] - t[k]));
+        }
+        let rp: Vec<Vec<f64>> = p.iter().rev().cloned().collect();
+        let (vm, am) = (vec![1.0, 1.5], vec![2.0, 3.0]);
+        let fw = Spline::plan(family_spec("4-3-4", &t, &p).unwrap()).unwrap();
+        let bw = Spline::plan(family_spec("4-3-4", &rt, &rp).unwrap()).unwrap();
+        let a = scale_to_limits(&fw, &vm, &am, ScaleMode::PerSegment).unwrap().duration();
+        let b = scale_to_limits(&bw, &vm, &am, ScaleMode::PerSegment).unwrap().duration();
+        prop_assert!((a - b).abs() <= 1e-6 * a.max(b), "forward {} s, reverse {} s", a, b);
+    }
 }
 
 #[test]

@@ -28,7 +28,7 @@ Direction = Literal["+X", "-X", "+Y", "-Y", "+Z", "-Z"]
 Kind = Literal[
     "input_store", "output_store", "machine", "transfer_table", "storage", "conveyor", "tool_stand"
 ]
-Scene = Literal["one_gripper", "one_gripper_storage", "two_grippers", "auto"]
+Scene = Literal["one_gripper", "one_gripper_storage", "two_grippers", "auto", "optimal"]
 Criterion = Literal["duration", "path_length", "joint_travel", "moving_joints", "peak_force"]
 
 #: Removal/setting direction by machine type (§12.2): along X for furnaces, paint booths and
@@ -258,6 +258,9 @@ class Cell(_Strict):
     tool_changer: ToolChanger | None = None
     #: Intermediate storage positions used by the ``one_gripper_storage`` scene.
     storage: list[str] = Field(default_factory=list)
+    #: The service scene: one of the textbook's three, ``auto`` (the fastest of them that
+    #: works) or ``optimal`` (the best service order by robotic-cell scheduling on the
+    #: cell's own travel times, robocell.cell.service_order).
     scene: Scene = "auto"
     #: A service order of your own, overriding the scene: operations such as
     #: ``"take H1"``, ``"load TO1"``, ``"unload TO1 [G2]"`` (optional gripper), in cycle order.

@@ -16,6 +16,7 @@ drive's limit are collected with where and why; planning goes on for the rest.
 
 from __future__ import annotations
 
+import copy
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -666,14 +667,20 @@ def limit_violations(v: Variant, robot: Robot, vmax: Array, amax: Array, tau_max
 
 # ---- the whole cycle ------------------------------------------------------------------
 def plan_cycle(
-    lc: LoadedCell, cycle: ServiceCycle, branch: int | None = None, turns: str = "cycle"
+    lc: LoadedCell,
+    cycle: ServiceCycle,
+    branch: int | None = None,
+    turns: str = "cycle",
+    branches: list[BranchVariant] | None = None,
 ) -> CellPlan:
     """Plan every move of a service cycle; failures and warnings are collected. The IK
     branch is ``branch`` when given, else the file's ``robot.branch`` rule (``best``: the
     best branch by the cell's criterion estimate; ``posture``: the posture's branch).
     ``turns="cycle"`` chooses every joint's turns around the closed cycle
     (robocell.cell.turns); ``"ik"`` takes the joint values as the IK gives them (for
-    comparison: revolute angles in (−π, π], the long ways wherever they fall)."""
+    comparison: revolute angles in (−π, π], the long ways wherever they fall).
+    ``branches``: the branch comparison of this cycle when already made (it does not
+    depend on the branch planned)."""
     phases: dict[str, float] = {}
     t0 = time.perf_counter()
     robot = cell_robot(lc)
@@ -683,7 +690,10 @@ def plan_cycle(
     q0 = posture(lc, robot)
     preferred = preferred_branch(robot, q0)
     stations, sols = solve_stations(lc, robot, cycle, q0, failures, notes, preferred, (vmax, amax))
-    branches = compare_branches(robot, cycle, stations, q0, vmax, amax, preferred, lc.cell.criterion)
+    if branches is None:
+        branches = compare_branches(robot, cycle, stations, q0, vmax, amax, preferred, lc.cell.criterion)
+    else:
+        branches = copy.deepcopy(branches)
     best = best_branch(branches, lc.cell.criterion)
     rule = lc.cell.the_robot.branch
     chosen = branch if branch is not None else (best.branch if rule == "best" and best else preferred)

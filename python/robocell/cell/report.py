@@ -27,7 +27,18 @@ from typing import Any
 
 from robocell.errors import InputError
 
-SECTIONS = ("summary", "layout", "moves", "joints", "forces", "variants", "petri", "timing", "warnings")
+SECTIONS = (
+    "summary",
+    "layout",
+    "moves",
+    "joints",
+    "forces",
+    "variants",
+    "petri",
+    "timing",
+    "service_order",
+    "warnings",
+)
 TITLES = {
     "summary": "Summary",
     "layout": "Layout",
@@ -37,6 +48,7 @@ TITLES = {
     "variants": "Variants",
     "petri": "Petri net and verification",
     "timing": "Timing",
+    "service_order": "Service order",
     "warnings": "Warnings and failures",
 }
 #: Characteristic points of a move (§15): textbook letters Н, У, П, К.
@@ -150,6 +162,7 @@ def render_html(result: Mapping[str, Any], progress: Callable[[str], None] | Non
         "variants": _per_station(_variants),
         "petri": _petri,
         "timing": _timing,
+        "service_order": _service_order,
     }
     for sid, build in builders.items():
         say(f"report: {sid}")
@@ -313,6 +326,65 @@ def _move_where(m: Mapping[str, Any]) -> str:
 
 
 # ---------------------------------------------------------------------------- sections
+
+
+def _service_order(r: Mapping[str, Any]) -> str:
+    """The optimal service order (robotic-cell scheduling on the cell's travel times)
+    beside the textbook scenes and the cell as written, with the saving."""
+    so = _dict(r.get("service_order"))
+    if not so:
+        return _na("the service order was not searched for this cell (several robots, or a tool changer)")
+    out = []
+    w = _dict(so.get("as_written"))
+    kpis = []
+    if so.get("cycle_time") is not None:
+        kpis.append(f'<div><span class="big">{_num(so.get("cycle_time"), 2)}</span>s optimal order</div>')
+    if w.get("cycle_time") is not None:
+        kpis.append(
+            f'<div><span class="big">{_num(w.get("cycle_time"), 2)}</span>s as written '
+            f"({_e(w.get('scene'))})</div>"
+        )
+    if so.get("saving") is not None:
+        kpis.append(
+            f'<div><span class="big">{_num(so.get("saving"), 2)}</span>s saved '
+            f"({_num(so.get('saving_percent'), 1)} %)</div>"
+        )
+    if kpis:
+        out.append(f'<div class="kpis">{"".join(kpis)}</div>')
+    exact = (
+        "proved optimal (branch and bound)"
+        if so.get("exact")
+        else f"not proved optimal: {_e(so.get('reason'))}"
+    )
+    out.append(
+        "<p>Activities A<sub>i</sub> = take the part from station i to i+1 (stations "
+        + ", ".join(f"{k} = {_e(e)}" for k, e in enumerate(_list(so.get("stations"))))
+        + f"). The orders are ranked on the least-time move between every pair of stations; "
+        f"the best are then planned in full (joint turns closed around the cycle) and timed. "
+        f"Search: {exact}; lower bound {_num(so.get('lower_bound'), 2)} s.</p>"
+    )
+    rows = []
+    for k, x in enumerate(_dict(y) for y in _list(so.get("ranked"))):
+        acts = " ".join(f"A{a}" for a in _list(x.get("activities")))
+        rows.append(
+            [str(k + 1), _num(x.get("cycle_time"), 2), _e(acts), _e(" → ".join(_list(x.get("order"))))]
+        )
+    if rows:
+        out.append(
+            _table(
+                ["#", "cycle time [s]", "activities", "service order"],
+                rows,
+                numeric=[True, True, False, False],
+            )
+        )
+    planned = _dict(so.get("scenes_planned"))
+    srows = [[_e(name), _num(t, 2), _num(planned.get(name), 2)] for name, t in _dict(so.get("named")).items()]
+    if srows:
+        out.append(
+            "<h3>The textbook's scenes</h3>"
+            + _table(["scene", "on the travel times [s]", "planned [s]"], srows, numeric=[False, True, True])
+        )
+    return "\n".join(out)
 
 
 def _summary(r: Mapping[str, Any]) -> str:

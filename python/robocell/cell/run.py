@@ -32,6 +32,7 @@ Progress = Callable[[str], None]
 
 if TYPE_CHECKING:
     from robocell.cell.linked import LinkedResult
+    from robocell.cell.service_order import ServiceOrder
 
 
 def _quiet(_: str) -> None:
@@ -54,6 +55,9 @@ class CellResult:
     phases_ms: dict[str, float] = field(default_factory=dict)
     #: Structure, layout scheme and production situation (§11.2, §12.1).
     classification: Classification | None = None
+    #: The optimal service order and how the cell as written compares (scene ``optimal``,
+    #: ``cell run``'s report, ``cell optimize``; robocell.cell.service_order).
+    service_order: ServiceOrder | None = None
 
     @property
     def ok(self) -> bool:
@@ -115,24 +119,29 @@ def _base_cycle(lc: LoadedCell, scene: str) -> ServiceCycle:
     return service_cycle(lc.cell, scene)
 
 
+#: Bound (s) of the service-order search that ``cell run`` adds to every report.
+REPORT_SEARCH_SECONDS = 2.0
 #: Branches whose cycle estimate is within this fraction of the best one are planned in full.
 BRANCH_MARGIN = 0.10
 
 
-def _plan_scene(lc: LoadedCell, scene: str) -> tuple[CellPlan, ServiceCycle]:
+def _plan_scene(lc: LoadedCell, scene: str, full: bool = True) -> tuple[CellPlan, ServiceCycle]:
     cycle = _base_cycle(lc, scene)
-    return plan_best_branch(lc, cycle)
+    return plan_best_branch(lc, cycle, full)
 
 
-def plan_best_branch(lc: LoadedCell, cycle: ServiceCycle) -> tuple[CellPlan, ServiceCycle]:
+def plan_best_branch(
+    lc: LoadedCell, cycle: ServiceCycle, full: bool = True, first: CellPlan | None = None
+) -> tuple[CellPlan, ServiceCycle]:
     """The cycle planned on its IK branch. With ``robot.branch: best`` the estimate only
     ranks the branches: every branch within :data:`BRANCH_MARGIN` of the best estimate
     is planned in full and timed, and the shortest planned cycle (without failures) is
     kept, so "best" is true of the plan. Each planned branch's cycle time is recorded in
-    its ``planned_cycle_time`` metric."""
-    plan = plan_cycle(lc, cycle)
+    its ``planned_cycle_time`` metric. ``full=False`` keeps the best estimate (a scene
+    planned only for the comparison); ``first`` is that plan when already made."""
+    plan = first if first is not None else plan_cycle(lc, cycle)
     timed = with_durations(cycle, step_durations(lc, plan))
-    if lc.cell.the_robot.branch != "best":
+    if lc.cell.the_robot.branch != "best" or not full:
         return plan, timed
     key = best_key(lc.cell.criterion)
     ok = [b for b in plan.branches if b.reachable]
@@ -144,7 +153,8 @@ def plan_best_branch(lc: LoadedCell, cycle: ServiceCycle) -> tuple[CellPlan, Ser
         return plan, timed
     planned = []
     for b in near:
-        p = plan if any(x.chosen and x.branch == b for x in plan.branches) else plan_cycle(lc, cycle, b)
+        chosen_now = any(x.chosen and x.branch == b for x in plan.branches)
+        p = plan if chosen_now else plan_cycle(lc, cycle, b, branches=plan.branches)
         c = with_durations(cycle, step_durations(lc, p))
         planned.append((_planned_rank(lc, p, c), b, p, c))
     planned.sort(key=lambda x: x[0])
@@ -172,10 +182,17 @@ def _planned_rank(lc: LoadedCell, plan: CellPlan, cycle: ServiceCycle) -> tuple[
 
 
 def plan_cell(
-    cell: str | PathLike[str] | LoadedCell, scene: str | None = None, progress: Progress = _quiet
+    cell: str | PathLike[str] | LoadedCell,
+    scene: str | None = None,
+    progress: Progress = _quiet,
+    service_order: bool | None = None,
+    max_seconds: float = 10.0,
 ) -> CellResult | LinkedResult:
     """Plan, verify and time a cell; ``scene`` overrides the file's (``auto`` picks the
-    fastest scene that works). Every applicable scene is planned and compared.
+    fastest scene that works, ``optimal`` searches the service order). Every applicable
+    scene is planned and compared. ``service_order=True`` also searches the optimal
+    service order when the scene is another one (for the comparison; default: only for
+    ``optimal``), within ``max_seconds``.
 
     A cell with several robots (``robots:``) is planned station by station and verified
     and timed as a whole: the result is a :class:`robocell.cell.linked.LinkedResult`."""
@@ -188,38 +205,70 @@ def plan_cell(
         linked = plan_linked(lc, scene, progress)
         linked.phases_ms = {"read": read_ms, **linked.phases_ms}
         return linked
-    res = plan_one_robot(lc, scene, progress)
+    res = plan_one_robot(lc, scene, progress, service_order, max_seconds)
     res.phases_ms = {"read": read_ms, **res.phases_ms}
     if res.timing is not None:  # the Gantt row of a robot is "robot <id>" in every result
         res.timing = res.timing.renamed(f"robot {lc.cell.the_robot.id}")
     return res
 
 
-def plan_one_robot(lc: LoadedCell, scene: str | None = None, progress: Progress = _quiet) -> CellResult:
+def plan_one_robot(
+    lc: LoadedCell,
+    scene: str | None = None,
+    progress: Progress = _quiet,
+    service_order: bool | None = None,
+    max_seconds: float = 10.0,
+) -> CellResult:
     """The one-robot pipeline of :func:`plan_cell` (also each station of a several-robot cell)."""
     phases: dict[str, float] = {}
     wanted = "custom" if (scene is None and lc.cell.order) else (scene or lc.cell.scene)
-    if wanted not in (*SCENES, "auto", "custom"):
-        raise lc.error("scene", f"unknown scene `{wanted}`; use one of {', '.join(SCENES)} or auto")
+    if wanted not in (*SCENES, "auto", "custom", "optimal"):
+        raise lc.error("scene", f"unknown scene `{wanted}`; use one of {', '.join(SCENES)}, auto or optimal")
     planned: dict[str, tuple[CellPlan, ServiceCycle]] = {}
     t1 = time.perf_counter()
     for s in applicable_scenes(lc) + (["custom"] if wanted == "custom" else []):
         progress(f"planning the {s} scene: IK at the characteristic points, joint splines, drive forces")
-        planned[s] = _plan_scene(lc, s)
+        # the scene the cell runs (any of them for auto) is planned on every near branch;
+        # the others, shown for comparison, on the best-estimate branch
+        planned[s] = _plan_scene(lc, s, full=wanted in (s, "auto"))
     phases["plan"] = (time.perf_counter() - t1) * 1e3
     t2 = time.perf_counter()
     progress("verifying and timing every scene (Petri net reachability, max-plus cycle time)")
     results = timing.compare_scenes(lc.cell, lambda c: _durations_for(lc, planned, c))
     if wanted == "custom":
         results.append(_custom_result(lc, planned["custom"][1]))
+    phases["verify_and_time"] = (time.perf_counter() - t2) * 1e3
+    so = None
+    if wanted == "optimal" or (service_order and lc.cell.tool_changer is None):
+        from robocell.cell.service_order import optimize_order
+
+        t3 = time.perf_counter()
+        branch = next((b.branch for b in planned["one_gripper"][0].branches if b.chosen), None)
+        so, best = optimize_order(lc, branch, progress, max_seconds, known=planned)
+        if best is not None:
+            planned["optimal"] = (best.plan, best.cycle)
+            results.append(best.result)
+        phases["service_order"] = (time.perf_counter() - t3) * 1e3
+        phases.update({f"service_order.{k}": v for k, v in so.travel.phases_ms.items()})
+        if so.textbook_scene is not None:  # the optimum is that scene, planned already
+            so.cycle_time = next((r.cycle_time for r in results if r.scene == so.textbook_scene), None)
+        if so.textbook_scene is not None and wanted == "optimal":
+            wanted = so.textbook_scene
+            planned[wanted][0].info.append(
+                f"service order: the textbook scene {wanted} is the optimal order of this layout "
+                f"({so.estimate:.2f} s on the travel times; lower bound {so.lower_bound:.2f} s)"
+            )
+    if wanted == "optimal" and "optimal" not in planned:
+        wanted = "auto"  # nothing found: the fastest textbook scene (the reason is in service_order)
     chosen = _fastest(results) if wanted == "auto" else wanted
+    if chosen == "optimal":
+        chosen = _optimal_or_textbook(results, planned)
     row = next(x for x in results if x.scene == chosen)
     plan, cycle = planned[chosen]
     ver = row.verification if row.verification is not None else logic.verify(lc.cell, cycle)
-    phases["verify_and_time"] = (time.perf_counter() - t2) * 1e3
     phases.update({f"plan.{k}": v for k, v in plan.phases_ms.items()})
     kind = classify(lc, plan.robot, posture(lc, plan.robot))
-    return CellResult(lc, chosen, plan, cycle, ver, row.timing, results, phases, kind)
+    return CellResult(lc, chosen, plan, cycle, ver, row.timing, results, phases, kind, so)
 
 
 def _custom_result(lc: LoadedCell, cycle: ServiceCycle) -> timing.SceneResult:
@@ -254,8 +303,24 @@ def _durations_for(
     return planned[cycle.scene][1]
 
 
+def _optimal_or_textbook(results: list[timing.SceneResult], planned: dict[str, Any]) -> str:
+    """``optimal``, unless a textbook scene (a member of the searched set, planned from
+    another starting operation) planned faster: then that scene, said in an info line."""
+    opt = next(r for r in results if r.scene == "optimal")
+    book = _fastest(results)
+    row = next((r for r in results if r.scene == book and r.ok), None)
+    if row is None or row.cycle_time is None or opt.cycle_time is None or opt.cycle_time <= row.cycle_time:
+        return "optimal"
+    planned[book][0].info.append(
+        f"service order: the textbook scene {book} is the optimal order here and planned "
+        f"{opt.cycle_time - row.cycle_time:.3f} s faster than the same cycle started elsewhere; it is kept"
+    )
+    return book
+
+
 def _fastest(results: list[timing.SceneResult]) -> str:
-    ok = [r for r in results if r.ok and r.cycle_time is not None]
+    """The fastest of the textbook scenes that works (``scene: auto``)."""
+    ok = [r for r in results if r.ok and r.cycle_time is not None and r.scene in SCENES]
     if not ok:
         return "one_gripper"
     return min(ok, key=lambda r: float(r.cycle_time or 0.0)).scene
@@ -272,7 +337,7 @@ def run_cell(
     from robocell.cell.report import write_report
 
     check_out_dir(Path(out_dir), force)
-    result = plan_cell(path, scene, progress)
+    result = plan_cell(path, scene, progress, service_order=True, max_seconds=REPORT_SEARCH_SECONDS)
     progress("writing the report")
     t = time.perf_counter()
     data = result.to_dict()
@@ -340,12 +405,34 @@ def result_dict(r: CellResult) -> dict[str, Any]:
         },
         "timing": _timing_dict(r, rid),
         "branches": [b.to_dict() for b in plan.branches],
+        "service_order": service_order_dict(r),
         "warnings": plan.warnings,
         "notes": plan.notes,
         "info": plan.info,
         "failures": [f.to_dict() for f in plan.failures],
         "phases_ms": r.phases_ms,
         "stations": [],
+    }
+
+
+def service_order_dict(r: CellResult) -> dict[str, Any] | None:
+    """The optimal service order against the cell as written and the textbook scenes."""
+    so = r.service_order
+    if so is None:
+        return None
+    rows = {x.scene: x.cycle_time for x in r.scenes}
+    written = r.loaded.cell.scene if not r.loaded.cell.order else "custom"
+    if written in ("auto", "optimal"):  # compare with the best textbook scene
+        written = _fastest(r.scenes)
+    as_written = rows.get(written)
+    best = so.cycle_time
+    saving = (as_written - best) if (as_written is not None and best is not None) else None
+    return {
+        **so.to_dict(),
+        "as_written": {"scene": written, "cycle_time": as_written},
+        "scenes_planned": {k: v for k, v in rows.items() if k != "optimal"},
+        "saving": saving,
+        "saving_percent": 100.0 * saving / as_written if saving is not None and as_written else None,
     }
 
 

@@ -160,8 +160,9 @@ def _closed_min_plus(costs: list[Array]) -> tuple[float, list[int]]:
     back: list[Array] = []
     for C in costs[1:]:
         total = P[:, :, None] + C[None, :, :]  # (S_0, S_i, S_{i+1})
-        back.append(total.argmin(axis=1))
-        P = total.min(axis=1)
+        arg = total.argmin(axis=1)
+        back.append(arg)
+        P = np.take_along_axis(total, arg[:, None, :], axis=1)[:, 0, :]
     diag = np.diagonal(P)
     s0 = int(np.argmin(diag))
     path = [s0]
@@ -264,10 +265,41 @@ def cycle_visits(stations: Sequence[str], q: dict[tuple[str, str], Array], lim: 
 
 
 # ---- the choice --------------------------------------------------------------------------
+#: Turn plans by (visits, limits, criterion): the branch comparison and the plan of the
+#: chosen branch ask for the same cycle.
+_CACHE: dict[tuple[bytes, ...], TurnPlan] = {}
+
+
+def _key(visits: Sequence[Visit], lim: JointLimits, criterion: str) -> tuple[bytes, ...]:
+    parts = [
+        criterion.encode(),
+        lim.qlim.tobytes(),
+        lim.revolute.tobytes(),
+        lim.vmax.tobytes(),
+        lim.amax.tobytes(),
+    ]
+    for v in visits:
+        parts += [v.station.encode(), v.approach.tobytes(), v.part.tobytes()]
+    return tuple(parts)
+
+
 def choose_turns(visits: Sequence[Visit], lim: JointLimits, criterion: str = "duration") -> TurnPlan:
     """The equivalents of every visit minimising the cycle's criterion with the cycle
     closed (module docstring); notes say where a move goes the long way and why, and
     when a winding cycle would be cheaper."""
+    key = _key(visits, lim, criterion)
+    hit = _CACHE.get(key)
+    if hit is None:
+        hit = _choose_turns(visits, lim, criterion)
+        if len(_CACHE) > 256:
+            _CACHE.clear()
+        _CACHE[key] = hit
+    return TurnPlan(
+        [o.copy() for o in hit.offsets], hit.cost, hit.exact, hit.nearest_cost, hit.winding, list(hit.notes)
+    )
+
+
+def _choose_turns(visits: Sequence[Visit], lim: JointLimits, criterion: str) -> TurnPlan:
     if not visits:
         return TurnPlan([], 0.0, True, 0.0, np.zeros(0))
     crit = criterion if criterion in ("joint_travel", "moving_joints") else "duration"

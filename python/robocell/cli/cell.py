@@ -13,6 +13,9 @@ if TYPE_CHECKING:
     from robocell.cell.run import CellResult
 
 
+SCENE_CHOICES = ["one_gripper", "one_gripper_storage", "two_grippers", "auto", "optimal"]
+
+
 def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p = sub.add_parser("cell", help="plan, verify and time a robotic cell; write its report")
     cs = p.add_subparsers(dest="cell_command", metavar="ACTION")
@@ -23,14 +26,24 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     r.add_argument("cell", help="cell file (.yaml/.json)")
     r.add_argument("--out", required=True, metavar="DIR", help="report directory (must be empty or new)")
     r.add_argument("--force", action="store_true", help="allow writing into a non-empty DIR")
-    r.add_argument("--scene", choices=["one_gripper", "one_gripper_storage", "two_grippers", "auto"])
+    r.add_argument("--scene", choices=SCENE_CHOICES)
     r.add_argument("--quiet", action="store_true", help="no progress messages")
     r.set_defaults(func=run)
     c = cs.add_parser("check", help="validate, plan and verify the cell without writing a report")
     c.add_argument("cell")
-    c.add_argument("--scene", choices=["one_gripper", "one_gripper_storage", "two_grippers", "auto"])
+    c.add_argument("--scene", choices=SCENE_CHOICES)
     c.add_argument("--json", action="store_true")
     c.set_defaults(func=check)
+    o = cs.add_parser(
+        "optimize",
+        help="the best service orders of the layout (robotic-cell scheduling on its travel times) "
+        "and the gap of the cell as written",
+    )
+    o.add_argument("cell")
+    o.add_argument("--top", type=int, default=5, metavar="N", help="orders to list (default 5)")
+    o.add_argument("--max-seconds", type=float, default=10.0, help="bound of the search (default 10 s)")
+    o.add_argument("--json", action="store_true")
+    o.set_defaults(func=optimize)
 
 
 def _summary(res: CellResult | LinkedResult) -> list[str]:
@@ -68,6 +81,20 @@ def check(args: argparse.Namespace) -> int:
         for line in _summary(res):
             print(line)
     return 0 if res.ok else 1
+
+
+def optimize(args: argparse.Namespace) -> int:
+    from robocell.cell.run import plan_cell, stderr_progress
+    from robocell.cell.service_order import optimize_lines
+
+    res = plan_cell(args.cell, progress=stderr_progress, service_order=True, max_seconds=args.max_seconds)
+    so = getattr(res, "service_order", None)
+    if args.json:
+        print_json(so.to_dict() if so is not None else {"error": "no service order for this cell"})
+        return 0 if so is not None and so.cycle_time is not None else 1
+    for line in optimize_lines(res, args.top):
+        print(line)
+    return 0 if so is not None and so.cycle_time is not None else 1
 
 
 __all__ = ["register"]
