@@ -262,5 +262,13 @@ class Robot(IKMethods, DynamicsMethods):
 
         return plot_robot(self, q, ax=ax, out=out)
 
+    def view(self, q: ArrayLike | None = None) -> Any:
+        """The arm in the interactive 3D viewer at joint values ``q`` (rad / m; default
+        zeros): a :class:`robocell.view.ViewDisplay` that Jupyter shows inline and whose
+        ``save(path)`` writes a self-contained page (docs/view.md)."""
+        from robocell.view import ViewDisplay, robot_scene
+
+        return ViewDisplay(robot_scene(self, None if q is None else _vector(q, self.n)))
+
 
 __all__ = ["Robot"]

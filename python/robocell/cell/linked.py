@@ -535,6 +535,12 @@ class LinkedResult:
     def to_dict(self) -> dict[str, Any]:
         return linked_result_dict(self)
 
+    def _repr_html_(self) -> str:
+        """Jupyter: the cell's 3D view, every robot moving at once (docs/view.md)."""
+        from robocell.view import ViewDisplay, cell_scene
+
+        return ViewDisplay(cell_scene(self.to_dict()))._repr_html_()
+
 
 def plan_linked(lc: LoadedCell, scene: str | None = None, progress: Progress | None = None) -> LinkedResult:
     """Plan every station of a several-robot cell (``scene`` overrides every robot's),

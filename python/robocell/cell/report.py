@@ -26,10 +26,23 @@ from pathlib import Path
 from typing import Any
 
 from robocell.errors import InputError
+from robocell.view.html import CSS as VIEW_CSS
 
-SECTIONS = ("summary", "layout", "moves", "joints", "forces", "variants", "petri", "timing", "warnings")
+SECTIONS = (
+    "summary",
+    "view",
+    "layout",
+    "moves",
+    "joints",
+    "forces",
+    "variants",
+    "petri",
+    "timing",
+    "warnings",
+)
 TITLES = {
     "summary": "Summary",
+    "view": "3D view and cycle playback",
     "layout": "Layout",
     "moves": "Moves",
     "joints": "Joint motion",
@@ -47,6 +60,9 @@ POINT_LABELS = {
     "A_K": "A<sub>К</sub>",
 }
 POINT_LABELS.update({f"A_{c}": f"A<sub>{c}</sub>" for c in "НУПК"})  # the textbook's own letters
+#: Element ids of the 3D view and of the Gantt chart's container (the view links to it).
+VIEW_ID = "cell-view"
+GANTT_ID = "gantt-chart"
 VERDICTS = (
     ("deadlock_free", "deadlock-free"),
     ("live", "live"),
@@ -85,6 +101,7 @@ svg *{stroke-linejoin:round;stroke-linecap:butt}
 details{margin:6px 0}
 code{background:#f1f3f5;padding:0 3px;border-radius:3px}
 .scroll{overflow-x:auto}
+.views{display:flex;flex-wrap:wrap;gap:8px;align-items:flex-start}.views svg.fig{flex:1 1 480px;min-width:0}
 """
 
 
@@ -143,6 +160,7 @@ def render_html(result: Mapping[str, Any], progress: Callable[[str], None] | Non
     bodies: dict[str, str] = {}
     builders: dict[str, Callable[[Mapping[str, Any]], str]] = {
         "summary": _summary,
+        "view": _view,
         "layout": _layout,
         "moves": _per_station(_moves),
         "joints": _per_station(_joints),
@@ -172,9 +190,10 @@ def render_html(result: Mapping[str, Any], progress: Callable[[str], None] | Non
     return (
         '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
         '<meta name="viewport" content="width=device-width, initial-scale=1">'
-        f"<title>{_e(name)} — robocell cell report</title><style>{CSS}</style></head>\n"
+        f"<title>{_e(name)} — robocell cell report</title><style>{CSS}{VIEW_CSS}</style></head>\n"
         f"<body><header><h1>{_e(name)}</h1><p>{sub}</p></header><nav>{nav}</nav><main>\n"
         f"{sections}\n</main>"
+        f"{_view_start(bodies['view'])}"
         "<script>document.body.setAttribute('data-report-loaded','yes');</script>"
         "</body></html>\n"
     )
@@ -377,7 +396,10 @@ def _layout(r: Mapping[str, Any]) -> str:
     wheres = [str(_dict(f).get("where", "")) for f in _list(r.get("failures"))]
     wheres = [w for w in wheres if not w.lower().startswith("move")]
     failed = {i for i in ids for w in wheres if re.search(rf"(^|[^\w]){re.escape(i)}($|[^\w])", w)}
-    svg = rp.layout_svg(layout, moves, failed)
+    svg = (
+        f'<div class="views">{rp.layout_svg(layout, moves, failed)}{rp.elevation_svg(layout, moves)}</div>'
+        f"{_move_legend(moves)}"
+    )
     rows = []
     for e in (_dict(x) for x in _list(layout.get("equipment"))):
         frame = _list(e.get("frame"))
@@ -402,7 +424,13 @@ def _layout(r: Mapping[str, Any]) -> str:
     robots = [_dict(x) for x in _list(layout.get("robots"))] or [_dict(layout.get("robot"))]
     note = "".join(
         f"<p>Robot <b>{_e(((rb.get('id') + ': ') if rb.get('id') else '') + str(rb.get('name', '—')))}</b>, "
-        f"reach {_num(rb.get('reach'), 0, 1000.0)} mm (dashed circle around the base).</p>"
+        + (
+            f"horizontal reach {_num(rb.get('horizontal_reach'), 0, 1000.0)} mm with its tool (dashed circle "
+            "around the base: the farthest the tool centre gets from the base's vertical axis, sampled over "
+            f"the joint ranges); 3D reach {_num(rb.get('reach'), 0, 1000.0)} mm from the base origin.</p>"
+            if rb.get("horizontal_reach") is not None
+            else f"reach {_num(rb.get('reach'), 0, 1000.0)} mm (dashed circle around the base).</p>"
+        )
         for rb in robots
         if rb
     )
@@ -423,6 +451,88 @@ def _layout(r: Mapping[str, Any]) -> str:
     return f"{note}{svg}\n<h3>Equipment (cell frame)</h3>{table}"
 
 
+def _move_legend(moves: Sequence[Mapping[str, Any]]) -> str:
+    """What the numbers on the tool paths mean: move k of the summary's n, from its A_Н
+    to its A_К, the number written at the middle of its tool path."""
+    if not moves:
+        return ""
+    items = []
+    for number, m in enumerate(moves, start=1):
+        robot = f"{_e(m['robot'])}: " if m.get("robot") else ""
+        items.append(
+            f"<b>{number}</b> {robot}{_e(m.get('source', '?'))} → {_e(m.get('target', '?'))} "
+            f"({'with a part' if m.get('loaded') else 'empty'})"
+        )
+    return (
+        f"<p>Tool paths numbered 1 … {len(moves)} as the summary counts the moves (the moves table has "
+        "the same numbers). Each number stands at the middle of its move's tool path, which runs from "
+        f"A<sub>Н</sub> (the part point at the source) through A<sub>У</sub> and A<sub>П</sub> to "
+        f"A<sub>К</sub> (the part point at the target): {'; '.join(items)}.</p>"
+    )
+
+
+def _view(r: Mapping[str, Any]) -> str:
+    """The interactive 3D view (robocell.view): the cell, its robots moving through the
+    cycle as the Gantt chart times it, linked with that chart."""
+    from robocell.cell import report_plots as rp
+    from robocell.view.html import view_fragment
+    from robocell.view.scene import cell_scene
+
+    layout = _dict(r.get("layout"))
+    robots = [_dict(x) for x in _list(layout.get("robots"))] or [_dict(layout.get("robot"))]
+    if not any(rb.get("chain") for rb in robots):
+        return _na("the result has no robot chain (layout.robot.chain) to draw")
+    scene = cell_scene(r)
+    gantt = [_dict(g) for g in _list(_dict(r.get("timing")).get("gantt"))]
+    bars = []
+    for k, g in enumerate(gantt):
+        if isinstance(g.get("start"), (int, float)) and isinstance(g.get("end"), (int, float)):
+            bars.append(
+                {
+                    "id": rp.gantt_bar_id(k),
+                    "start": g["start"],
+                    "end": g["end"],
+                    "label": str(g.get("label") or ""),
+                }
+            )
+    scene["gantt"] = [
+        {"resource": str(g.get("resource")), "start": b["start"], "end": b["end"], "label": b["label"]}
+        for g, b in zip(
+            (
+                g
+                for g in gantt
+                if isinstance(g.get("start"), (int, float)) and isinstance(g.get("end"), (int, float))
+            ),
+            bars,
+            strict=True,
+        )
+        if str(g.get("resource", "")).lower().startswith("robot")
+    ]
+    scene["ganttLink"] = {"container": GANTT_ID, "bars": bars}
+    events = scene.get("events") or []
+    words = (
+        "<p>Drag to turn the view, scroll to zoom, right-drag to pan. ▶ plays the cycle as the timing "
+        "section's Gantt chart shows it (every robot at once); the slider and a click on a Gantt bar set "
+        "the time. Tool paths: orange with a part, blue empty, numbered as the moves; black spheres are part "
+        "points, white ones approach points; grey boxes are obstacles (translucent stands under the part "
+        "points when the cell file gives no equipment bodies)."
+        + (
+            f" Red spheres: {len(events)} collision(s) or near miss(es), named at their time."
+            if events
+            else ""
+        )
+        + "</p>"
+    )
+    return words + view_fragment(scene, VIEW_ID)
+
+
+def _view_start(body: str) -> str:
+    """The call that starts the 3D view, after the whole page (and its Gantt chart)."""
+    from robocell.view.html import start_script
+
+    return start_script(VIEW_ID) if f'id="{VIEW_ID}"' in body else ""
+
+
 def _xyz_mm(x: Any) -> str:
     v = _list(x)
     if len(v) < 3:
@@ -438,11 +548,12 @@ def _moves(r: Mapping[str, Any]) -> str:
     out = []
     if moves:
         rows, cls = [], []
-        for m in moves:
+        for number, m in enumerate(moves, start=1):
             viol = _list(m.get("violations"))
             rows.append(
                 [
-                    _e(m.get("index", "")),
+                    f"{number}"
+                    + (f" <small>(step {_e(m['index'])})</small>" if m.get("index") is not None else ""),
                     f"{_e(m.get('source', '?'))} → {_e(m.get('target', '?'))}",
                     '<span style="color:#d9480f">loaded</span>'
                     if m.get("loaded")
@@ -477,7 +588,7 @@ def _moves(r: Mapping[str, Any]) -> str:
             "in robot frame",
         ] + [f"{_e(names[j])} [{'mm' if pris[j] else 'deg'}]" for j in range(n)]
         prow = []
-        for m in moves:
+        for number, m in enumerate(moves, start=1):
             for p in (_dict(x) for x in _list(m.get("points"))):
                 xyz = _list(p.get("xyz")) + [None] * 3
                 q = _list(p.get("q"))
@@ -485,7 +596,7 @@ def _moves(r: Mapping[str, Any]) -> str:
                 label = POINT_LABELS.get(pname, _e(pname))
                 prow.append(
                     [
-                        _e(m.get("index", "")),
+                        str(number),
                         f'<span title="{_e(pname)}">{label}</span>',
                         _e(p.get("equipment") or "—"),
                     ]
@@ -644,7 +755,7 @@ def _variants(r: Mapping[str, Any]) -> str:
                     _int_or_num(v.get("moving_joints", "—")),
                     _num(v.get("peak_force_ratio"), 2),
                     {1.0: "yes", 0.0: '<span class="bad">no</span>'}.get(v.get("collision_free"), "—"),
-                    '<span class="ok">best</span>' if chosen else "",
+                    '<span class="ok">best</span>' if chosen else (_e(v.get("rejected")) or "—"),
                 ]
             )
             cls.append("best" if chosen else "")
@@ -659,7 +770,7 @@ def _variants(r: Mapping[str, Any]) -> str:
                     "moving joints",
                     "peak force / limit",
                     "clear of obstacles",
-                    "chosen",
+                    "chosen, or why not",
                 ],
                 rows,
                 cls,
@@ -862,7 +973,11 @@ def _timing(r: Mapping[str, Any]) -> str:
     gantt = [_dict(g) for g in _list(t.get("gantt"))]
     ct = t.get("cycle_time")
     if gantt:
-        out.append(rp.gantt_svg(gantt, float(ct) if isinstance(ct, (int, float)) else None))
+        chart = rp.gantt_svg(gantt, float(ct) if isinstance(ct, (int, float)) else None)
+        out.append(
+            f'<div id="{GANTT_ID}">{chart}</div>'
+            "<p>Click a bar to show that moment in the 3D view; the red line marks the time it shows.</p>"
+        )
     else:
         out.append(_na("no timing diagram"))
     rows = [

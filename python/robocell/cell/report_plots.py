@@ -121,14 +121,14 @@ def layout_svg(
     pts: list[np.ndarray] = []
     equipment = layout.get("equipment") or []
     robot = layout.get("robot") or {}
-    reach_mm = float(robot["reach"]) * 1000.0 if robot.get("reach") is not None else None
+    reach_mm = plan_reach(robot)
     scale = 0.12 * (reach_mm if reach_mm else 1000.0)
 
     for k, rb in enumerate(layout.get("robots") or [robot]):
         base = _arr(rb.get("base"), 2)
         if base is None or base.shape != (4, 4):
             continue
-        reach = float(rb["reach"]) * 1000.0 if rb.get("reach") is not None else None
+        reach = plan_reach(rb)
         bx, by = base[0, 3] * 1000.0, base[1, 3] * 1000.0
         ax.plot([bx], [by], "s", color="0.15", ms=10, zorder=5, label="robot base" if k == 0 else None)
         name = f"{rb['id']} {rb.get('name') or ''}" if rb.get("id") else str(rb.get("name") or "robot")
@@ -220,7 +220,7 @@ def layout_svg(
             pts.append(a[:2] * 1000)
 
     seen: set[bool] = set()
-    for m in moves:
+    for number, m in enumerate(moves, start=1):
         xyz = _arr((m.get("samples") or {}).get("tool_xyz"), 2)
         if xyz is None or xyz.shape[1] < 2:
             continue
@@ -236,9 +236,9 @@ def layout_svg(
             label=None if loaded in seen else ("move with a part" if loaded else "move empty"),
         )
         seen.add(loaded)
-        mid = xy[len(xy) // 2]
+        mid = xy[len(xy) // 2]  # the number sits at the middle sample of the tool path
         ax.annotate(
-            str(m.get("index", "")),
+            str(number),
             mid,
             fontsize=7,
             color=LOADED if loaded else EMPTY,
@@ -719,7 +719,7 @@ def gantt_svg(gantt: Sequence[Mapping[str, Any]], cycle_time: float | None) -> s
     t_end = t_start
     t_span = max(ends, default=t_start) - t_start
     used: list[str] = []
-    for g in gantt:
+    for number, g in enumerate(gantt):
         try:
             s, e = float(g["start"]), float(g["end"])
         except (KeyError, TypeError, ValueError):
@@ -727,7 +727,7 @@ def gantt_svg(gantt: Sequence[Mapping[str, Any]], cycle_time: float | None) -> s
         kind = str(g.get("kind", "idle"))
         y = rows.index(str(g.get("resource", "?")))
         colour = KIND_COLOURS.get(kind, "#adb5bd")
-        ax.barh(
+        bars = ax.barh(
             y,
             e - s,
             left=s,
@@ -737,6 +737,7 @@ def gantt_svg(gantt: Sequence[Mapping[str, Any]], cycle_time: float | None) -> s
             lw=0.5,
             label=None if kind in used else KIND_LABELS.get(kind, kind),
         )
+        bars.patches[0].set_gid(gantt_bar_id(number))  # the 3D view links its bars by id
         if kind not in used:
             used.append(kind)
         t_end = max(t_end, e)
@@ -773,4 +774,166 @@ def gantt_svg(gantt: Sequence[Mapping[str, Any]], cycle_time: float | None) -> s
             frameon=False,
         )
     ax.set_title("Straightened-trajectory diagram", fontsize=10)
+    return to_svg(fig)
+
+
+def gantt_bar_id(k: int) -> str:
+    """The SVG id of the Gantt chart's k-th segment (its position in ``timing.gantt``)."""
+    return f"gantt-bar-{k}"
+
+
+def plan_reach(robot: Mapping[str, Any]) -> float | None:
+    """The radius (mm) of a robot's reach circle in the plan view: its horizontal reach
+    with the tool (``horizontal_reach``, sampled FK: robocell.view.chain) when the result
+    has it, else the 3D ``reach``."""
+    for key in ("horizontal_reach", "reach"):
+        if robot.get(key) is not None:
+            return float(robot[key]) * 1000.0
+    return None
+
+
+# ---------------------------------------------------------------------------- elevation
+
+
+def elevation_svg(layout: Mapping[str, Any], moves: Sequence[Mapping[str, Any]]) -> str:
+    """Side view (elevation) of the cell: X against Z of the cell frame in mm, seen from
+    −Y — the line Z = 0, obstacle boxes (their X and Z extents), equipment frame origins with
+    their ids, part (●) and approach (◇) points at their heights, each robot base and its
+    pedestal, and every move's tool path (orange with a part, blue empty) numbered 1 … n
+    as in the plan view."""
+    from matplotlib.patches import Rectangle
+
+    fig = _figure(7.5, 7.0)
+    ax = fig.add_subplot(1, 1, 1)
+    pts: list[np.ndarray] = []
+    for k, ob in enumerate(layout.get("obstacles") or []):
+        ring = _arr(ob.get("footprint"), 2)
+        z = _arr(ob.get("z"))
+        if ring is None or ring.shape != (4, 2) or z is None or z.size != 2:
+            continue
+        x0, x1 = ring[:, 0].min() * 1000.0, ring[:, 0].max() * 1000.0
+        z0, z1 = z[0] * 1000.0, z[1] * 1000.0
+        ax.add_patch(
+            Rectangle(
+                (x0, z0),
+                x1 - x0,
+                z1 - z0,
+                fc="#ced4da",
+                ec="#868e96",
+                hatch="//",
+                lw=0.8,
+                zorder=2,
+                label="obstacle" if k == 0 else None,
+            )
+        )
+        ax.annotate(
+            str(ob.get("name", "")),
+            ((x0 + x1) / 2, z1),
+            fontsize=7,
+            ha="center",
+            va="bottom",
+            color="#495057",
+        )
+        pts += [np.array([x0, z0]), np.array([x1, z1])]
+    first_point = first_approach = True
+    for e in layout.get("equipment") or []:
+        frame = _arr(e.get("frame"), 2)
+        if frame is not None and frame.shape == (4, 4):
+            o = frame[[0, 2], 3] * 1000.0
+            ax.plot([o[0]], [o[1]], "+", color="0.1", ms=9, zorder=5)
+            ax.annotate(
+                str(e.get("id", "?")),
+                (o[0], o[1]),
+                fontsize=9,
+                fontweight="bold",
+                xytext=(-4, -12),
+                textcoords="offset points",
+                ha="right",
+                zorder=7,
+            )
+            pts.append(o)
+        p = _arr(e.get("point"))
+        if p is not None and p.size >= 3:
+            ax.plot(
+                [p[0] * 1000],
+                [p[2] * 1000],
+                "o",
+                color="#212529",
+                ms=6,
+                zorder=6,
+                label="part point" if first_point else None,
+            )
+            first_point = False
+            pts.append(np.array([p[0], p[2]]) * 1000)
+        a = _arr(e.get("approach"))
+        if a is not None and a.size >= 3:
+            ax.plot(
+                [a[0] * 1000],
+                [a[2] * 1000],
+                "D",
+                mfc="white",
+                mec="#495057",
+                ms=6,
+                zorder=6,
+                label="approach point" if first_approach else None,
+            )
+            first_approach = False
+            pts.append(np.array([a[0], a[2]]) * 1000)
+    for k, rb in enumerate(layout.get("robots") or [layout.get("robot") or {}]):
+        base = _arr(rb.get("base"), 2)
+        if base is None or base.shape != (4, 4):
+            continue
+        bx, bz = base[0, 3] * 1000.0, base[2, 3] * 1000.0
+        ax.plot([bx], [bz], "s", color="0.15", ms=10, zorder=5, label="robot base" if k == 0 else None)
+        chain = rb.get("chain") or {}
+        pre = _arr((chain.get("pre") or [None])[0], 2)
+        if pre is not None and pre.shape == (4, 4):
+            top = (base @ pre)[[0, 2], 3] * 1000.0
+            ax.plot([bx, top[0]], [bz, top[1]], color="0.15", lw=4, solid_capstyle="butt", zorder=4)
+            pts.append(top)
+        name = f"{rb['id']} {rb.get('name') or ''}" if rb.get("id") else str(rb.get("name") or "robot")
+        ax.annotate(
+            name, (bx, bz), fontsize=9, fontweight="bold", xytext=(6, -12), textcoords="offset points"
+        )
+        pts.append(np.array([bx, bz]))
+    seen: set[bool] = set()
+    for number, m in enumerate(moves, start=1):
+        xyz = _arr((m.get("samples") or {}).get("tool_xyz"), 2)
+        if xyz is None or xyz.shape[1] < 3:
+            continue
+        loaded = bool(m.get("loaded"))
+        xz = xyz[_thin(len(xyz))][:, [0, 2]] * 1000.0
+        ax.plot(
+            xz[:, 0],
+            xz[:, 1],
+            color=LOADED if loaded else EMPTY,
+            lw=1.6,
+            alpha=0.85,
+            zorder=4,
+            label=None if loaded in seen else ("move with a part" if loaded else "move empty"),
+        )
+        seen.add(loaded)
+        mid = xz[len(xz) // 2]
+        ax.annotate(
+            str(number),
+            mid,
+            fontsize=7,
+            color=LOADED if loaded else EMPTY,
+            xytext=(3, 3),
+            textcoords="offset points",
+        )
+        pts += [xz.min(axis=0), xz.max(axis=0)]
+    if pts:
+        allp = np.vstack(pts)
+        lo, hi = allp.min(axis=0), allp.max(axis=0)
+        pad = 0.08 * max(float((hi - lo).max()), 1.0) + 60.0
+        ax.set_xlim(lo[0] - pad, hi[0] + pad)
+        ax.set_ylim(min(lo[1], 0.0) - pad, hi[1] + pad)
+    ax.axhline(0.0, color="#495057", lw=1.2, zorder=1, label="Z = 0")
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("X of the cell frame [mm]")
+    ax.set_ylabel("Z (height) [mm]")
+    ax.grid(True, alpha=0.25)
+    ax.legend(loc="upper left", fontsize=8, framealpha=0.85)
+    ax.set_title("Side view (elevation, seen from −Y)", fontsize=10)
     return to_svg(fig)

@@ -23,8 +23,10 @@ from robocell.cell.collision import Box, cell_boxes
 from robocell.cell.description import LoadedCell, load_cell
 from robocell.cell.geometry import frame_pose, length_scale
 from robocell.cell.planner import CellPlan, plan_cycle, robot_reach, step_durations
+from robocell.cell.rejection import rejection_reason
 from robocell.cell.scenes import SCENES, ServiceCycle, service_cycle, with_durations
 from robocell.errors import RobocellError
+from robocell.view.chain import view_robot
 
 Progress = Callable[[str], None]
 
@@ -62,6 +64,12 @@ class CellResult:
 
     def to_dict(self) -> dict[str, Any]:
         return result_dict(self)
+
+    def _repr_html_(self) -> str:
+        """Jupyter: the cell's 3D view with its cycle played back (docs/view.md)."""
+        from robocell.view import ViewDisplay, cell_scene
+
+        return ViewDisplay(cell_scene(self.to_dict()))._repr_html_()
 
 
 def applicable_scenes(lc: LoadedCell) -> list[str]:
@@ -227,7 +235,7 @@ def result_dict(r: CellResult) -> dict[str, Any]:
             "robot": robot.name,
         },
         "layout": _layout(r),
-        "moves": [_move(pm, plan, _equipment_frames(lc)) for pm in plan.moves],
+        "moves": [_move(pm, plan, _equipment_frames(lc), c.criterion) for pm in plan.moves],
         "joint_names": robot.joint_names,
         "prismatic": robot.prismatic,
         "operations": [
@@ -279,7 +287,12 @@ def _layout(r: CellResult) -> dict[str, Any]:
         )
     return {
         "equipment": eqs,
-        "robot": {"name": plan.robot.name, "base": _list(plan.robot.base), "reach": robot_reach(plan.robot)},
+        "robot": {
+            "name": plan.robot.name,
+            "base": _list(plan.robot.base),
+            "reach": robot_reach(plan.robot),
+            **view_robot(plan.robot),
+        },
         "obstacles": [_footprint(b) for b in cell_boxes(lc).boxes if b.name != "the floor"],
     }
 
@@ -307,7 +320,7 @@ def _in_frame(frame: Any, xyz: Any) -> list[float]:
     return _list(frame[:3, :3].T @ (np.asarray(xyz) - frame[:3, 3]))
 
 
-def _move(pm: Any, plan: CellPlan, frames: dict[str, Any]) -> dict[str, Any]:
+def _move(pm: Any, plan: CellPlan, frames: dict[str, Any], criterion: str = "duration") -> dict[str, Any]:
     v = pm.chosen
     samples = {}
     if v is not None:
@@ -359,6 +372,7 @@ def _move(pm: Any, plan: CellPlan, frames: dict[str, Any]) -> dict[str, Any]:
                 "label": x.label,
                 **{k: (None if not np.isfinite(val) else val) for k, val in x.metrics.items()},
                 "chosen": x is v,
+                "rejected": rejection_reason(x, v, criterion, plan.robot, plan.vmax, plan.amax),
             }
             for x in pm.variants
         ],

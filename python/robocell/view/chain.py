@@ -10,7 +10,8 @@ exactly this product in float64 (``viewer.js``, ``fk``), so the page needs only 
 constant ``pre_i``, ``post_i``, ``base`` and ``tool``. They are read back from the
 native model's own frames at q = 0, where Motion(0) = I:
 
-    pre_i  = (world_from_frame_{i-1})⁻¹ · world_from_axis_i,    post_i = (world_from_axis_i)⁻¹ · world_from_frame_i,
+    pre_i  = (world_from_frame_{i-1})⁻¹ · world_from_axis_i,
+    post_i = (world_from_axis_i)⁻¹ · world_from_frame_i,
 
 with ``world_from_axis_i`` = :meth:`Robot.joint_frames` (the axis frame after the motion).
 :func:`chain_fk` is the same product in Python; the tests check it against
@@ -78,7 +79,12 @@ def chain_fk(chain: dict[str, Any], q: Any) -> Array:
     T = np.asarray(chain["base"], dtype=float)
     out = [T]
     for i in range(int(chain["n"])):
-        T = T @ np.asarray(chain["pre"][i]) @ _motion(chain["prismatic"][i], q[i]) @ np.asarray(chain["post"][i])
+        T = (
+            T
+            @ np.asarray(chain["pre"][i])
+            @ _motion(chain["prismatic"][i], q[i])
+            @ np.asarray(chain["post"][i])
+        )
         out.append(T)
     out.append(T @ np.asarray(chain["tool"], dtype=float))
     return np.array(out)
@@ -119,4 +125,10 @@ def horizontal_reach(robot: Robot, samples: int = 20_000, refine: int = 400) -> 
     return best
 
 
-__all__ = ["chain_dict", "chain_fk", "horizontal_reach"]
+def view_robot(robot: Robot) -> dict[str, Any]:
+    """The keys a cell result's ``layout.robot`` gets for the viewer and the plan view:
+    ``chain`` (:func:`chain_dict`) and ``horizontal_reach`` (m, :func:`horizontal_reach`)."""
+    return {"horizontal_reach": horizontal_reach(robot), "chain": chain_dict(robot)}
+
+
+__all__ = ["chain_dict", "chain_fk", "horizontal_reach", "view_robot"]

@@ -19,7 +19,8 @@ from typing import Any
 from robocell.errors import RobocellError
 
 CSS = """
-.rc-view{position:relative;margin:8px 0;border:1px solid #ced4da;border-radius:6px;overflow:hidden;background:#fff}
+.rc-view{position:relative;margin:8px 0;border:1px solid #ced4da;border-radius:6px;overflow:hidden;
+  background:#fff}
 .rc-view .rc-stage{position:relative;height:560px}
 .rc-view .rc-pane{position:absolute;inset:0}
 .rc-view .rc-stage>.dg.main{position:absolute;right:0;top:0;z-index:3}
@@ -98,7 +99,8 @@ def view_fragment(scene: dict[str, Any], element_id: str = "rc-view", libraries:
         f'<div class="rc-controls"><button type="button" class="rc-play {timed}">▶ play</button>'
         f'<label class="{timed}">speed <select class="rc-speed">'
         + "".join(
-            f'<option value="{v}"{" selected" if v == 4 else ""}>{v}×</option>' for v in (0.25, 0.5, 1, 2, 4, 8, 16)
+            f'<option value="{v}"{" selected" if v == 4 else ""}>{v}×</option>'
+            for v in (0.25, 0.5, 1, 2, 4, 8, 16)
         )
         + f'</select></label><input class="rc-time {timed}" type="range" min="0" step="0.01" value="0" '
         f'aria-label="time">'

@@ -94,7 +94,13 @@ def _line(points: Array, colour: int, kind: str = "Line") -> dict[str, Any]:
             }
         ],
         "materials": [{"uuid": m, "type": "LineBasicMaterial", "color": colour, "linewidth": 2}],
-        "object": {"uuid": _uid(), "type": kind, "geometry": g, "material": m, "matrix": _col_major(np.eye(4))},
+        "object": {
+            "uuid": _uid(),
+            "type": kind,
+            "geometry": g,
+            "material": m,
+            "matrix": _col_major(np.eye(4)),
+        },
     }
 
 
@@ -121,8 +127,13 @@ def cylinder(a: Any, b: Any, radius: float, colour: int, opacity: float = 1.0) -
     T, L = _frame_between(np.asarray(a), np.asarray(b))
     if L < 1e-9:
         return None
-    geo = {"type": "CylinderGeometry", "radiusTop": radius, "radiusBottom": radius, "height": L,
-           "radialSegments": 20}
+    geo = {
+        "type": "CylinderGeometry",
+        "radiusTop": radius,
+        "radiusBottom": radius,
+        "height": L,
+        "radialSegments": 20,
+    }
     return _mesh(geo, colour, T, opacity)
 
 
@@ -312,7 +323,9 @@ def cell_scene(result: Mapping[str, Any]) -> dict[str, Any]:
         objects += objs
         size = max(size, link_size(chain))
         base = np.asarray(chain["base"], float)
-        labels.append({"text": rid or str(rb.get("name") or "robot"), "xyz": base[:3, 3].tolist(), "kind": "robot"})
+        labels.append(
+            {"text": rid or str(rb.get("name") or "robot"), "xyz": base[:3, 3].tolist(), "kind": "robot"}
+        )
 
     # Extent of the cell: equipment, robots, paths.
     pts: list[Array] = []
@@ -321,25 +334,31 @@ def cell_scene(result: Mapping[str, Any]) -> dict[str, Any]:
         if F is None or F.shape != (4, 4):
             continue
         eid = str(e.get("id", "?"))
-        objects += [{"path": f"/cell/equipment/{eid}/axis{k}", "object": o}
-                    for k, o in enumerate(_axes(F, 2.5 * size, 0.12 * size))]
+        objects += [
+            {"path": f"/cell/equipment/{eid}/axis{k}", "object": o}
+            for k, o in enumerate(_axes(F, 2.5 * size, 0.12 * size))
+        ]
         labels.append({"text": eid, "xyz": F[:3, 3].tolist(), "kind": "equipment"})
         pts.append(F[:3, 3])
         p = _arr(e.get("point"), 1)
         if p is not None and p.size == 3:
-            objects.append({"path": f"/cell/equipment/{eid}/point", "object": sphere(p, 0.35 * size, 0x212529)})
+            objects.append(
+                {"path": f"/cell/equipment/{eid}/point", "object": sphere(p, 0.35 * size, 0x212529)}
+            )
             pts.append(p)
             if not layout.get("obstacles"):
                 # No bodies in the cell file: a stand under the part point shows where the
                 # equipment is (translucent; not an obstacle the planner checked).
                 lo = np.array([p[0] - 2 * size, p[1] - 2 * size, 0.0])
                 hi = np.array([p[0] + 2 * size, p[1] + 2 * size, max(p[2] - 0.6 * size, 0.01)])
-                objects.append({"path": f"/cell/equipment/{eid}/stand",
-                                "object": box(lo, hi, BODY, opacity=0.45)})
+                objects.append(
+                    {"path": f"/cell/equipment/{eid}/stand", "object": box(lo, hi, BODY, opacity=0.45)}
+                )
         a = _arr(e.get("approach"), 1)
         if a is not None and a.size == 3:
-            objects.append({"path": f"/cell/equipment/{eid}/approach",
-                            "object": sphere(a, 0.25 * size, 0xFFFFFF, 0.9)})
+            objects.append(
+                {"path": f"/cell/equipment/{eid}/approach", "object": sphere(a, 0.25 * size, 0xFFFFFF, 0.9)}
+            )
     for k, ob in enumerate(layout.get("obstacles") or []):
         ring = _arr(ob.get("footprint"), 2)
         z = _arr(ob.get("z"), 1)
@@ -355,10 +374,16 @@ def cell_scene(result: Mapping[str, Any]) -> dict[str, Any]:
         T[:2, 0], T[:2, 1] = ex / lx, ey / ly
         T[:3, 2] = np.cross(T[:3, 0], T[:3, 1])
         T[:2, 3], T[2, 3] = ring[0], z[0]
-        objects.append({"path": f"/cell/obstacles/o{k}",
-                        "object": box([0, 0, 0], [lx, ly, z[1] - z[0]], BODY, T, 0.55)})
-        labels.append({"text": str(ob.get("name", "obstacle")), "xyz": [*(ring.mean(axis=0)), float(z[1])],
-                       "kind": "obstacle"})
+        objects.append(
+            {"path": f"/cell/obstacles/o{k}", "object": box([0, 0, 0], [lx, ly, z[1] - z[0]], BODY, T, 0.55)}
+        )
+        labels.append(
+            {
+                "text": str(ob.get("name", "obstacle")),
+                "xyz": [*(ring.mean(axis=0)), float(z[1])],
+                "kind": "obstacle",
+            }
+        )
         pts += [np.array([*ring.min(axis=0), z[0]]), np.array([*ring.max(axis=0), z[1]])]
 
     numbers = move_number(moves)
@@ -369,10 +394,19 @@ def cell_scene(result: Mapping[str, Any]) -> dict[str, Any]:
         num = numbers[(rid, m.get("index"))]
         xyz = _arr((m.get("samples") or {}).get("tool_xyz"), 2)
         if xyz is not None and xyz.shape[1] == 3:
-            objects.append({"path": f"/cell/paths/{rid or 'robot'}/move_{num}",
-                            "object": _line(xyz, LOADED if m.get("loaded") else EMPTY)})
-            labels.append({"text": str(num), "xyz": xyz[len(xyz) // 2].tolist(),
-                           "kind": "loaded" if m.get("loaded") else "empty"})
+            objects.append(
+                {
+                    "path": f"/cell/paths/{rid or 'robot'}/move_{num}",
+                    "object": _line(xyz, LOADED if m.get("loaded") else EMPTY),
+                }
+            )
+            labels.append(
+                {
+                    "text": str(num),
+                    "xyz": xyz[len(xyz) // 2].tolist(),
+                    "kind": "loaded" if m.get("loaded") else "empty",
+                }
+            )
             pts += [xyz.min(axis=0), xyz.max(axis=0)]
         for p in m.get("points") or []:
             name, eq = str(p.get("name", "")), str(p.get("equipment", ""))
@@ -390,8 +424,9 @@ def cell_scene(result: Mapping[str, Any]) -> dict[str, Any]:
                 except ValueError:
                     continue
                 events.append({"robot": rid, "move": num, "at": at, "xyz": where, "text": str(v)})
-                objects.append({"path": f"/cell/events/e{len(events)}",
-                                "object": sphere(where, 0.8 * size, HIT, 0.5)})
+                objects.append(
+                    {"path": f"/cell/events/e{len(events)}", "object": sphere(where, 0.8 * size, HIT, 0.5)}
+                )
 
     if pts:
         P = np.vstack(pts)
@@ -403,12 +438,21 @@ def cell_scene(result: Mapping[str, Any]) -> dict[str, Any]:
         lo, hi = np.minimum(lo, b - 0.3), np.maximum(hi, b + 0.3)
     pad = 0.15 * float(max(hi[0] - lo[0], hi[1] - lo[1], 0.5))
     floor_z = min(0.0, float(lo[2]))
-    objects.insert(0, {"path": "/cell/floor", "object": box(
-        [lo[0] - pad, lo[1] - pad, floor_z - 0.004], [hi[0] + pad, hi[1] + pad, floor_z], FLOOR)})
+    objects.insert(
+        0,
+        {
+            "path": "/cell/floor",
+            "object": box(
+                [lo[0] - pad, lo[1] - pad, floor_z - 0.004], [hi[0] + pad, hi[1] + pad, floor_z], FLOOR
+            ),
+        },
+    )
 
     tracks, rest, duration = _tracks(result, moves, robots, numbers)
     for ev in events:
-        start = next((s["start"] for s in tracks.get(ev["robot"] or "robot", []) if s["move"] == ev["move"]), None)
+        start = next(
+            (s["start"] for s in tracks.get(ev["robot"] or "robot", []) if s["move"] == ev["move"]), None
+        )
         ev["time"] = None if start is None else start + ev["at"]
     cell = result.get("cell") or {}
     return {
@@ -442,7 +486,11 @@ def _tracks(
         key = rid or "robot"
         resource = f"robot {rid}" if rid else "robot"
         segs = []
-        rows = [g for g in gantt if str(g.get("resource")) == resource and str(g.get("kind", "")).startswith("moving")]
+        rows = [
+            g
+            for g in gantt
+            if str(g.get("resource")) == resource and str(g.get("kind", "")).startswith("moving")
+        ]
         if not rows and not gantt:  # back to back
             t = 0.0
             rows = []
@@ -459,8 +507,15 @@ def _tracks(
                 start, end = float(g["start"]), float(g["end"])
             except (KeyError, TypeError, ValueError):
                 continue
-            segs.append({"start": start, "end": end, "move": numbers[(rid, m.get("index"))],
-                         "t": [float(x) for x in s["t"]], "q": [[float(v) for v in row] for row in s["q"]]})
+            segs.append(
+                {
+                    "start": start,
+                    "end": end,
+                    "move": numbers[(rid, m.get("index"))],
+                    "t": [float(x) for x in s["t"]],
+                    "q": [[float(v) for v in row] for row in s["q"]],
+                }
+            )
             duration = max(duration, end)
         segs.sort(key=lambda x: x["start"])
         tracks[key] = segs

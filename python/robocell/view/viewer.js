@@ -102,7 +102,7 @@
     const c = [0, 1, 2].map((k) => (ext[0][k] + ext[1][k]) / 2);
     const span = Math.max(ext[1][0] - ext[0][0], ext[1][1] - ext[0][1], ext[1][2] - ext[0][2], 0.8);
     const toThree = (p) => new THREE.Vector3(p[0], p[2], -p[1]); // Meshcat's Y-up world
-    viewer.camera.position.copy(toThree([c[0] + 0.9 * span, c[1] - 1.1 * span, c[2] + 0.9 * span]));
+    viewer.camera.position.copy(toThree([c[0] + 0.55 * span, c[1] - 0.75 * span, c[2] + 0.6 * span]));
     viewer.controls.target.copy(toThree(c));
     viewer.controls.update();
 
