@@ -819,12 +819,15 @@ def _petri(r: Mapping[str, Any]) -> str:
     )
     if dead:
         out.append("<p>The net in the first dead state (its tokens in red):</p>")
-        out.append(rp.petri_svg(petri, {str(k): int(v) for k, v in dead.items()}))
+        out.append(
+            rp.petri_svg(petri, {str(k): int(v) for k, v in dead.items()}, gid_prefix="petri-dead-label-")
+        )
         out.append("<p>The net at μ0:</p>")
     out.append(
-        "<p>Places are circles with the tokens of μ0, transitions are bars. The main cycle (black "
-        "arcs) runs clockwise from the top; grey arcs join the places of grippers, machines and "
-        "stores.</p>"
+        "<p>Places are circles with the tokens of μ0, transitions are bars, drawn in layers by "
+        "igraph's Sugiyama layout (cycles broken at a small set of arcs, long arcs routed through "
+        "the layers, crossings reduced). Black arcs: the main cycle (the robot's, or that of the first "
+        "marked place); grey arcs join the places of grippers, machines and stores.</p>"
     )
     out.append(rp.petri_svg(petri))
     out.append("<h3>Places and the initial marking μ0</h3>")

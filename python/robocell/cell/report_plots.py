@@ -600,11 +600,95 @@ def ring_layout(
     return pos, ring, radius
 
 
-def petri_svg(petri: Mapping[str, Any], marking: Mapping[str, int] | None = None) -> str:
-    """The net as a ring (see :func:`ring_layout`): places as circles with their tokens
-    of μ0 — or of ``marking`` ({place id: tokens}, e.g. a dead state, drawn in red; the
-    layout stays that of μ0) — transitions as bars, arcs with their weights above 1."""
+#: Drawing sizes of the layered net, in points (1 data unit = 1 pt).
+_NET_FONT = 7.0
+_NET_R = 8.0  # place radius
+_NET_BAR = (22.0, 6.0)  # transition bar: width, height
+_NET_VGAP = 40.0  # between layers
+
+
+def _text_width(text: str, size: float = _NET_FONT) -> float:
+    """A generous estimate (pt) of the width of ``text`` in the page's sans-serif font."""
+    return 0.62 * size * len(text) + 2.0
+
+
+def layered_layout(
+    nodes: Sequence[str], arcs: Sequence[tuple[str, str]], label_width: Mapping[str, float] | None = None
+) -> tuple[dict[str, tuple[float, float]], dict[int, list[tuple[float, float]]]]:
+    """A layered (Sugiyama) layout of a directed graph by igraph (``Graph.layout_sugiyama``:
+    cycles broken by the Eades–Lin–Smyth feedback arc set, longest-path layering, dummy
+    vertices on long arcs, barycentre crossing reduction; Sugiyama, Tagawa & Toda 1981).
+
+    Returns the position of every node (pt, y downwards by layer) and, per arc index, the
+    control points of its route through the layers it spans. igraph fixes the layers and
+    the order within each layer; the x positions are then packed in that order with each
+    node's label to its right — a node takes its circle plus its label (``label_width``
+    pt, default estimated from the text), a route's control point a few points — and
+    each layer is centred. So labels of one layer cannot overlap, and layers are
+    :data:`_NET_VGAP` apart, more than a line of text."""
+    import igraph
+
+    index = {v: k for k, v in enumerate(nodes)}
+    kept = [k for k, (a, b) in enumerate(arcs) if a in index and b in index]
+    g = igraph.Graph(
+        n=len(nodes), edges=[(index[arcs[k][0]], index[arcs[k][1]]) for k in kept], directed=True
+    )
+    layout = g.layout_sugiyama(hgap=1, vgap=1, maxiter=200)
+    routing = getattr(layout, "edge_routing", None) or []
+    widths = label_width or {}
+    # Items per layer: ("node", id) or ("route", arc index, control point index), with igraph's x.
+    layers: dict[int, list[tuple[float, tuple[Any, ...]]]] = {}
+    for v, k in index.items():
+        layers.setdefault(round(float(layout[k][1])), []).append((float(layout[k][0]), ("node", v)))
+    for e, k in enumerate(kept):
+        for j, (x, y) in enumerate(routing[e] if e < len(routing) else []):
+            layers.setdefault(round(float(y)), []).append((float(x), ("route", k, j)))
+    pos: dict[str, tuple[float, float]] = {}
+    cps: dict[int, dict[int, tuple[float, float]]] = {}
+    for layer, items in layers.items():
+        items.sort(key=lambda it: it[0])
+        placed, cursor = [], 0.0
+        for _, item in items:
+            if item[0] == "node":
+                left, right = (
+                    _NET_BAR[0] / 2,
+                    _NET_BAR[0] / 2 + 3.0 + widths.get(item[1], _text_width(item[1])),
+                )
+            else:
+                left = right = 4.0
+            placed.append((cursor + left, item))
+            cursor += left + right + 8.0
+        shift = cursor / 2
+        y = layer * _NET_VGAP
+        for x, item in placed:
+            if item[0] == "node":
+                pos[item[1]] = (x - shift, y)
+            else:
+                cps.setdefault(item[1], {})[item[2]] = (x - shift, y)
+    routes = {k: [c[j] for j in sorted(c)] for k, c in cps.items()}
+    return pos, routes
+
+
+def _trim(p: tuple[float, float], q: tuple[float, float], d: float) -> tuple[float, float]:
+    """The point at distance d from p toward q."""
+    L = math.hypot(q[0] - p[0], q[1] - p[1])
+    if L < 1e-9:
+        return p
+    t = min(d / L, 0.45)
+    return (p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t)
+
+
+def petri_svg(
+    petri: Mapping[str, Any], marking: Mapping[str, int] | None = None, gid_prefix: str = "petri-label-"
+) -> str:
+    """The net in layers (:func:`layered_layout`, igraph's Sugiyama layout): places as
+    circles with their tokens of μ0 — or of ``marking`` ({place id: tokens}, e.g. a dead
+    state, drawn in red; the layout stays that of μ0) — transitions as bars, arcs routed
+    through the layers with their weights above 1; the arcs of the robot's cycle (the
+    first marked place's module, see :func:`ring_layout`) drawn darker. Every label's
+    SVG group has the id ``gid_prefix`` + node id."""
     from matplotlib.patches import Circle, FancyArrowPatch, Rectangle
+    from matplotlib.path import Path
 
     places = [p for p in petri.get("places") or [] if "id" in p]
     transitions = [t for t in petri.get("transitions") or [] if "id" in t]
@@ -613,87 +697,85 @@ def petri_svg(petri: Mapping[str, Any], marking: Mapping[str, int] | None = None
     nodes = pid + tid
     arcs = [(str(a.get("source")), str(a.get("target")), a) for a in petri.get("arcs") or []]
     roots = [str(p["id"]) for p in places if (p.get("tokens") or 0) > 0]
-    # In a generated cell net the places carry their module ("robot", "G1", "TO1" …): the
-    # ring is the cycle of the first marked place's module.
     module = next((p.get("module") for p in places if (p.get("tokens") or 0) > 0 and p.get("module")), None)
     prefer = [str(p["id"]) for p in places if module and p.get("module") == module] + (tid if module else [])
-    xy, ring, radius = ring_layout(nodes, [(a, b) for a, b, _ in arcs], roots, prefer=prefer)
+    _, ring, _ = (
+        ring_layout(nodes, [(a, b) for a, b, _ in arcs], roots, prefer=prefer) if roots else ({}, [], 0)
+    )
     on_ring = {(ring[k], ring[(k + 1) % len(ring)]) for k in range(len(ring))} if ring else set()
+    xy, routes = layered_layout(nodes, [(a, b) for a, b, _ in arcs])
 
-    xs = [p[0] for p in xy.values()] or [0.0]
-    ys = [p[1] for p in xy.values()] or [0.0]
-    xlim = (min(xs) - 1.9, max(xs) + 1.9)
-    ylim = (min(ys) - 0.9, max(ys) + 0.9)
-    # The axes fill the figure at a fixed scale, so arrows can be trimmed at the node
-    # outlines exactly (FancyArrowPatch shrinks in points).
-    inch = min(0.62, 12.0 / (xlim[1] - xlim[0]), 14.0 / (ylim[1] - ylim[0]))
-    pt_per_unit = inch * 72.0
-    fig = _figure((xlim[1] - xlim[0]) * inch, (ylim[1] - ylim[0]) * inch)
+    every = list(xy.values()) + [c for r in routes.values() for c in r]
+    xs = [p[0] for p in every] or [0.0]
+    ys = [p[1] for p in every] or [0.0]
+    wmax = max([_text_width(v) for v in nodes] + [20.0])
+    xlim = (min(xs) - 3 * _NET_R, max(xs) + wmax + 3 * _NET_R)
+    ylim = (max(ys) + 3 * _NET_R, min(ys) - 3 * _NET_R)  # layers downwards
+    fig = _figure((xlim[1] - xlim[0]) / 72.0, (ylim[0] - ylim[1]) / 72.0)
     ax = fig.add_axes((0.0, 0.0, 1.0, 1.0))
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
-    r = 0.28
     is_place = set(pid)
 
     def label(v: str, colour: str) -> None:
         x, y = xy[v]
-        d = math.hypot(x, y)
-        inside = d < radius - 0.3
-        if d < 1e-9 or inside:
-            ax.text(x, y + 0.36, v, ha="center", va="bottom", fontsize=7, color=colour, zorder=5)
-            return
-        ux, uy = x / d, y / d
-        ha = "left" if ux > 0.3 else ("right" if ux < -0.3 else "center")
-        va = "bottom" if uy > 0.3 else ("top" if uy < -0.3 else "center")
-        ax.text(x + ux * 0.36, y + uy * 0.36, v, ha=ha, va=va, fontsize=7, color=colour, zorder=5)
+        dx = _NET_R + 2.0 if v in is_place else _NET_BAR[0] / 2 + 2.0
+        ax.text(
+            x + dx,
+            y - 4.0,
+            v,
+            ha="left",
+            va="bottom",
+            fontsize=_NET_FONT,
+            color=colour,
+            zorder=5,
+            gid=f"{gid_prefix}{v}",
+        )
 
     for p in places:
         v = str(p["id"])
         x, y = xy[v]
         tok = int((marking.get(v) if marking is not None else p.get("tokens")) or 0)
         ink = LIMIT if marking is not None and tok else "#212529"
-        ax.add_patch(Circle((x, y), r, fill=True, fc="white", ec=ink, lw=1.3, zorder=3))
+        ax.add_patch(Circle((x, y), _NET_R, fill=True, fc="white", ec=ink, lw=1.2, zorder=3))
         if 1 <= tok <= 3:
             for k in range(tok):
-                dx = (k - (tok - 1) / 2.0) * 0.13
-                ax.add_patch(Circle((x + dx, y), 0.05, color=ink, zorder=4))
+                dx = (k - (tok - 1) / 2.0) * 4.0
+                ax.add_patch(Circle((x + dx, y), 1.7, color=ink, zorder=4))
         elif tok > 3:
-            ax.text(x, y, str(tok), ha="center", va="center", fontsize=9, color=ink, zorder=4)
+            ax.text(x, y, str(tok), ha="center", va="center", fontsize=7, color=ink, zorder=4)
         label(v, "#212529")
     for t in transitions:
         v = str(t["id"])
         x, y = xy[v]
-        # The bar lies across the direction of the ring at its place.
-        ang = math.degrees(math.atan2(y, x)) if math.hypot(x, y) > 1e-9 else 0.0
-        bar = Rectangle((x - 0.3, y - 0.07), 0.6, 0.14, color="#343a40", zorder=3)
-        from matplotlib.transforms import Affine2D
-
-        bar.set_transform(Affine2D().rotate_deg_around(x, y, ang) + ax.transData)
-        ax.add_patch(bar)
+        w, h = _NET_BAR
+        ax.add_patch(Rectangle((x - w / 2, y - h / 2), w, h, color="#343a40", zorder=3))
         label(v, "#343a40")
-    for a, b, arc in arcs:
+    for k, (a, b, arc) in enumerate(arcs):
         if a not in xy or b not in xy:
             continue
-        (x0, y0), (x1, y1) = xy[a], xy[b]
+        pts = [xy[a], *routes.get(k, []), xy[b]]
+        ra = _NET_R if a in is_place else _NET_BAR[1] / 2 + 1.0
+        rb = _NET_R if b in is_place else _NET_BAR[1] / 2 + 1.0
+        pts[0] = _trim(pts[0], pts[1], ra)
+        pts[-1] = _trim(pts[-1], pts[-2], rb)
         kind = str(arc.get("kind") or "normal")
         style = "-|>" if kind == "normal" else ("-[" if kind == "read" else "-o")
         main = (a, b) in on_ring
-        patch = FancyArrowPatch(
-            (x0, y0),
-            (x1, y1),
-            arrowstyle=style,
-            mutation_scale=9,
-            lw=1.1 if main else 0.7,
-            color="#212529" if main else "#868e96",
-            connectionstyle="arc3,rad=0.0" if main else "arc3,rad=0.12",
-            shrinkA=(r if a in is_place else 0.12) * pt_per_unit,
-            shrinkB=(r if b in is_place else 0.12) * pt_per_unit,
-            zorder=2,
+        ax.add_patch(
+            FancyArrowPatch(
+                path=Path(pts),
+                arrowstyle=style,
+                mutation_scale=8,
+                lw=1.1 if main else 0.7,
+                color="#212529" if main else "#868e96",
+                zorder=2,
+            )
         )
-        ax.add_patch(patch)
         w = int(arc.get("weight") or 1)
         if w != 1:
-            ax.text((x0 + x1) / 2, (y0 + y1) / 2 + 0.08, str(w), fontsize=8, color="#c92a2a", ha="center")
+            (x0, y0), (x1, y1) = pts[0], pts[1]
+            ax.text((x0 + x1) / 2 + 3, (y0 + y1) / 2, str(w), fontsize=7, color="#c92a2a", ha="left")
     ax.set_aspect("equal")
     ax.axis("off")
     return to_svg(fig, tight=False)
