@@ -123,7 +123,7 @@ def test_every_figure_is_well_formed_svg(page):
     import xml.etree.ElementTree as ET
 
     svgs = re.findall(r"<svg\b.*?</svg>", page, flags=re.S)
-    assert len(svgs) == 5  # layout, joints, forces, petri, timing
+    assert len(svgs) == 6  # plan and side views, joints, forces, petri, timing
     for svg in svgs:
         root = ET.fromstring(svg)
         assert root.tag.endswith("svg") and root.get("viewBox")
