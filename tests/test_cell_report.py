@@ -363,7 +363,9 @@ def _run_chromium(exe: str, page: Path, tmp: Path, *extra: str) -> subprocess.Co
         exe,
         "--headless",
         "--no-sandbox",
-        "--disable-gpu",
+        # Software WebGL for the 3D view (SwiftShader); without it Chromium warns on the console.
+        "--use-angle=swiftshader",
+        "--enable-unsafe-swiftshader",
         "--disable-background-networking",
         "--disable-component-update",
         "--disable-sync",

@@ -495,9 +495,11 @@ def _tracks(
             t = 0.0
             rows = []
             for m in moves:
-                if str(m.get("robot") or "") == rid and m.get("duration"):
-                    rows.append({"start": t, "end": t + float(m["duration"]), "step": m.get("index")})
-                    t += float(m["duration"])
+                ts = (m.get("samples") or {}).get("t") or [0.0]
+                d = float(m.get("duration") or ts[-1] or 0.0)
+                if str(m.get("robot") or "") == rid and d > 0:
+                    rows.append({"start": t, "end": t + d, "step": m.get("index")})
+                    t += d
         for g in rows:
             m = by_key.get((rid, g.get("step")))
             s = m.get("samples") if m else None

@@ -91,9 +91,11 @@
     viewer.set_property(["Axes"], "visible", false);
     viewer.set_property(["Background"], "top_color", [0.97, 0.98, 0.99]);
     viewer.set_property(["Background"], "bottom_color", [0.80, 0.84, 0.88]);
+    const t0 = performance.now();
     for (const o of scene.objects) {
       viewer.handle_command({ type: "set_object", path: "/meshcat" + o.path, object: o.object });
     }
+    this.objectsMs = performance.now() - t0;
     this.root3d = viewer.scene_tree.find(["meshcat"]).object;
     this.links = scene.robots.map((r) => r.links.map((p) => ["meshcat"].concat(p.split("/").filter((x) => x))));
 
@@ -274,7 +276,7 @@
 
   /* Test hooks driven by the page address, for a browser without a scripting channel
    * (headless Chromium's --dump-dom): `#t=12.5` shows that time; `&test=poses:1,2.5`,
-   * `click:ID`, `screen`, `boxes:SELECTOR` write JSON into <pre id="robocell-test">. */
+   * `click:ID`, `screen`, `screenat:t1,t2`, `boxes:SELECTOR` write JSON into the element #robocell-test. */
   function selfTest(view) {
     const args = {};
     for (const kv of (location.hash || "").replace(/^#/, "").split("&")) {
@@ -284,7 +286,7 @@
     if (args.t !== undefined) view.setTime(parseFloat(args.t));
     if (args.play !== undefined) view.play();
     if (args.test === undefined) return;
-    const out = { duration: view.scene.duration };
+    const out = { duration: view.scene.duration, ready_ms: view.readyMs, build_ms: view.buildMs, objects_ms: view.objectsMs, render_ms: view.renderMs };
     for (const part of args.test.split(";")) {
       const [what, arg] = [part.split(":")[0], part.split(":").slice(1).join(":")];
       if (what === "poses") out.poses = arg.split(",").map((x) => ({ t: parseFloat(x), poses: view.poses(parseFloat(x)) }));
@@ -295,6 +297,10 @@
         const cur = document.querySelector(".rc-gantt-cursor");
         out.click.cursor_x = cur ? parseFloat(cur.getAttribute("x1")) : null;
         out.gantt = view.ganttScale || null;
+      }
+      if (what === "screenat") {
+        // The robots' screen boxes at several times (the camera does not move with time).
+        out.screenat = arg.split(",").map((x) => { view.setTime(parseFloat(x)); return { t: view.time, robot: view.robotScreenBox() }; });
       }
       if (what === "screen") {
         view.viewer.render();
@@ -314,6 +320,7 @@
 
   window.robocellViews = window.robocellViews || {};
   window.robocellStartView = function (id) {
+    const startMs = performance.now();
     const root = document.getElementById(id);
     const scene = JSON.parse(document.getElementById(id + "-data").textContent);
     let view;
@@ -330,7 +337,11 @@
       const svg = document.getElementById(g.container) && document.getElementById(g.container).querySelector("svg");
       if (svg) view.linkGantt(svg, g.bars);
     }
+    const r0 = performance.now();
     view.viewer.render();
+    view.renderMs = performance.now() - r0;
+    view.readyMs = performance.now(); // since the page started loading
+    view.buildMs = view.readyMs - startMs; // building the scene and its first frame
     if (window.robocellView === view) selfTest(view);
     root.setAttribute("data-view-ready", "yes");
     return view;

@@ -1,0 +1,409 @@
+"""The 3D view (docs/view.md): the chain data against the native FK, the scene of a
+planned cell, the time rule, the CLI and Jupyter hooks, the report's new parts — and, in
+headless Chromium with SwiftShader WebGL, the page itself: link poses read back from the
+scene graph equal robocell's FK of the planned joint values (1e-9), the canvas is not
+blank, two times differ where the robot is, a Gantt click moves the scene, the
+several-robot net's labels do not overlap, the demo report is small and quick."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+from robocell import Robot
+from robocell.cell.report import render_html, write_report
+from robocell.view import (
+    ViewDisplay,
+    cell_scene,
+    chain_dict,
+    chain_fk,
+    horizontal_reach,
+    pose_at,
+    robot_scene,
+)
+from robocell.view.html import meshcat_bundle, view_page
+from test_cell_report import _chromium, _console_errors, _run_chromium
+
+SWIFTSHADER = ("--use-angle=swiftshader", "--enable-unsafe-swiftshader")
+
+
+@pytest.fixture(scope="module")
+def demo(root):
+    from robocell.cell import plan_cell
+
+    return plan_cell(root / "examples" / "cells" / "two_machine_cell.yaml")
+
+
+@pytest.fixture(scope="module")
+def demo_dict(demo):
+    return demo.to_dict()
+
+
+@pytest.fixture(scope="module")
+def two(root):
+    from robocell.cell import plan_cell
+
+    return plan_cell(root / "examples" / "cells" / "two_robot_cell.yaml")
+
+
+# ---------------------------------------------------------------------------- chain and scene
+
+
+@pytest.mark.parametrize("name", ["ur5", "puma560", "irb140", "textbook_rpr"])
+def test_chain_reproduces_the_native_fk(name):
+    robot = Robot.load(name)
+    chain = chain_dict(robot)
+    rng = np.random.default_rng(7)
+    for q in rng.uniform(-2.5, 2.5, size=(40, robot.n)):
+        T = chain_fk(chain, q)
+        np.testing.assert_allclose(T[:-1], robot.fkine_all(q), atol=1e-12)
+        np.testing.assert_allclose(T[-1], robot.fkine(q), atol=1e-12)
+    json.dumps(chain)  # plain data
+
+
+def test_horizontal_reach_of_the_demo_arm(demo, demo_dict):
+    robot = demo.plan.robot
+    r = horizontal_reach(robot)
+    # The UR5 with the cell's 120 mm tool: about 1045 mm around its base axis, less than
+    # the 3D reach from the base origin, and at least as far as any planned tool point.
+    assert 1.03 < r < 1.07
+    assert r < demo_dict["layout"]["robot"]["reach"]
+    base = np.asarray(demo_dict["layout"]["robot"]["base"])[:3, 3]
+    for m in demo_dict["moves"]:
+        xy = np.asarray(m["samples"]["tool_xyz"])[:, :2] - base[:2]
+        assert np.linalg.norm(xy, axis=1).max() <= r
+    assert demo_dict["layout"]["robot"]["horizontal_reach"] == pytest.approx(r)
+
+
+def test_cell_scene_of_the_demo(demo_dict):
+    s = cell_scene(demo_dict)
+    assert [rb["id"] for rb in s["robots"]] == [""]
+    assert len(s["robots"][0]["links"]) == 6 + 2  # frames 0 … 6 and the tool
+    texts = [lb["text"] for lb in s["labels"]]
+    for eq in ("H1", "TO1", "TO2", "H2"):
+        assert eq in texts
+    assert "A_К TO2" in texts and "A_Н H1" in texts and "A_У TO1" in texts
+    numbers = [lb["text"] for lb in s["labels"] if lb["kind"] in ("loaded", "empty")]
+    assert numbers == [str(k) for k in range(1, 7)]  # moves 1 … n as the summary counts them
+    # Every robot-row moving segment of the Gantt chart plays its move's samples.
+    gantt = [
+        g for g in demo_dict["timing"]["gantt"] if g["resource"] == "robot" and g["kind"].startswith("moving")
+    ]
+    segs = s["tracks"]["robot"]
+    assert len(segs) == len(gantt) == 12  # two cycles shown
+    for seg, g in zip(segs, gantt, strict=True):
+        assert seg["start"] == g["start"] and seg["end"] == pytest.approx(g["start"] + seg["t"][-1])
+    assert s["duration"] == pytest.approx(max(g["end"] for g in demo_dict["timing"]["gantt"]))
+    json.dumps(s)
+
+
+def test_pose_at_follows_the_samples_and_holds_between_moves(demo_dict):
+    s = cell_scene(demo_dict)
+    seg = s["tracks"]["robot"][1]
+    Q, tt = np.asarray(seg["q"]), np.asarray(seg["t"])
+    # (start + t) − start is t within one rounding
+    np.testing.assert_allclose(pose_at(s, "robot", seg["start"] + tt[7]), Q[7], atol=1e-12)
+    mid = seg["start"] + 0.5 * (tt[7] + tt[8])
+    np.testing.assert_allclose(pose_at(s, "robot", mid), 0.5 * (Q[7] + Q[8]), atol=1e-12)
+    # Between this move's end and the next one's start the robot holds the end pose.
+    nxt = s["tracks"]["robot"][2]
+    np.testing.assert_array_equal(pose_at(s, "robot", 0.5 * (seg["end"] + nxt["start"])), Q[-1])
+    # Before the first move: its start.
+    np.testing.assert_array_equal(pose_at(s, "robot", 0.0), np.asarray(s["tracks"]["robot"][0]["q"][0]))
+
+
+def test_several_robots_move_at_once(two):
+    s = cell_scene(two.to_dict())
+    assert [rb["id"] for rb in s["robots"]] == ["R1", "R2"]
+    r1, r2 = s["tracks"]["R1"], s["tracks"]["R2"]
+    assert r1 and r2
+    overlap = [(a, b) for a in r1 for b in r2 if a["start"] < b["end"] and b["start"] < a["end"]]
+    assert overlap, "the two robots' moves should overlap in time somewhere"
+    # Each robot's base is its own.
+    b1, b2 = (np.asarray(rb["chain"]["base"]) for rb in s["robots"])
+    assert np.linalg.norm(b1[:3, 3] - b2[:3, 3]) == pytest.approx(1.2)
+
+
+def test_collision_words_become_events():
+    r = {
+        "layout": {"robot": {"name": "ur5", "chain": chain_dict(Robot.load("ur5"))}, "equipment": []},
+        "moves": [
+            {
+                "index": 1,
+                "source": "A",
+                "target": "B",
+                "samples": {
+                    "t": [0.0, 1.0],
+                    "q": [[0.0] * 6, [0.1] * 6],
+                    "tool_xyz": [[0.3, 0, 0.5], [0.4, 0, 0.5]],
+                },
+                "violations": [
+                    "collision: the arm comes 28.3 mm inside the clearance of M2 table at t = 0.500 s "
+                    "(point [350.0, 0.0, 480.0] mm)"
+                ],
+            }
+        ],
+    }
+    s = cell_scene(r)
+    assert len(s["events"]) == 1
+    ev = s["events"][0]
+    assert ev["time"] == pytest.approx(0.5) and ev["xyz"] == pytest.approx([0.35, 0.0, 0.48])
+    assert any(o["path"].startswith("/cell/events/") for o in s["objects"])
+
+
+def test_robot_scene_and_bad_q():
+    from robocell.errors import InputError
+
+    robot = Robot.load("puma560")
+    s = robot_scene(robot, np.radians([0, -30, 30, 0, 45, 0]))
+    assert s["rest"]["robot"] == pytest.approx(np.radians([0, -30, 30, 0, 45, 0]).tolist())
+    assert s["duration"] == 0.0
+    with pytest.raises(InputError, match="has 2 values"):
+        robot_scene(robot, [0.0, 1.0])
+
+
+def test_page_is_self_contained_and_jupyter_hooks(demo):
+    page = view_page(robot_scene(Robot.load("ur5")))
+    assert meshcat_bundle()[:200] in page
+    assert "<script src" not in page and "<link" not in page
+    d = Robot.load("ur5").view(np.zeros(6))
+    assert isinstance(d, ViewDisplay)
+    html_ = d._repr_html_()
+    assert html_.startswith("<iframe srcdoc=") and "robocellStartView" in html_
+    cell_html = demo._repr_html_()
+    assert "<iframe srcdoc=" in cell_html and "two-machine cell" in cell_html
+
+
+# ---------------------------------------------------------------------------- the report
+
+
+def test_report_reasons_reach_numbers_and_side_view(demo_dict):
+    page = render_html(demo_dict)
+    variants = page.split('<section id="variants">', 1)[1].split("</section>", 1)[0]
+    # Every rejected variant says why: the straight variant is faster but breaks a limit.
+    assert "leaves a joint limit: elbow acceleration 327 &gt; 275 °/s²" in variants
+    assert variants.count("worse by the criterion: duration") >= 6
+    n_rejected = sum(1 for m in demo_dict["moves"] for v in m["variants"] if not v["chosen"])
+    assert n_rejected == sum(1 for m in demo_dict["moves"] for v in m["variants"] if v["rejected"])
+    layout = page.split('<section id="layout">', 1)[1].split("</section>", 1)[0]
+    hr = demo_dict["layout"]["robot"]["horizontal_reach"] * 1000
+    assert f"horizontal reach {hr:.0f} mm with its tool" in layout
+    assert "Side view (elevation" in layout and layout.count("<svg") == 2
+    assert "Tool paths numbered 1 … 6" in layout and "A<sub>К</sub> (the part point at the target)" in layout
+    moves = page.split('<section id="moves">', 1)[1].split("</section>", 1)[0]
+    assert re.search(r"<td[^>]*>6 <small>\(step 11\)</small></td>", moves)
+    view = page.split('<section id="view">', 1)[1].split("</section>", 1)[0]
+    assert 'id="cell-view"' in view and "robocellStartView" in page.split("</main>", 1)[1]
+
+
+def test_report_without_chain_says_not_available():
+    page = render_html({"layout": {"robot": {"name": "x", "base": np.eye(4).tolist()}, "equipment": []}})
+    view = page.split('<section id="view">', 1)[1].split("</section>", 1)[0]
+    assert "not available" in view and "robocellStartView" not in page
+
+
+def test_cli_view_robot_and_cell(cli, root, tmp_path):
+    run_cli = cli
+    out = tmp_path / "ur5.html"
+    r = run_cli("view", "ur5", "--q", "0,-60,60,-90,-90,0", "--deg", "-o", str(out), "--no-open")
+    assert r.returncode == 0, r.stderr
+    assert out.is_file() and "robocellStartView" in out.read_text(encoding="utf-8")
+    again = run_cli("view", "ur5", "-o", str(out), "--no-open")
+    assert again.returncode == 2 and "--force" in again.stderr
+    cell = tmp_path / "cell.html"
+    r = run_cli("view", str(root / "examples/cells/two_robot_cell.yaml"), "-o", str(cell), "--no-open")
+    assert r.returncode == 0, r.stderr
+    data = re.search(r'id="rc-view-data">(.*?)</script>', cell.read_text(encoding="utf-8"), flags=re.S)
+    assert data and [rb["id"] for rb in json.loads(data.group(1))["robots"]] == ["R1", "R2"]
+    bad = run_cli("view", "ur5", "--q", "1,2", "-o", str(tmp_path / "x.html"), "--no-open")
+    assert bad.returncode == 2 and "--q has 2 values, ur5 has 6 joints" in bad.stderr
+
+
+# ---------------------------------------------------------------------------- headless Chromium
+
+
+@pytest.fixture(scope="module")
+def chromium():
+    exe = _chromium()
+    if exe is None:
+        pytest.skip("headless Chromium not installed (apt-get install chromium); the 3D view is not rendered")
+    return exe
+
+
+@pytest.fixture(scope="module")
+def demo_page(tmp_path_factory, demo_dict):
+    out = tmp_path_factory.mktemp("view") / "demo"
+    return write_report(demo_dict, out)
+
+
+def _page_test(exe: str, page: Path, tmp: Path, fragment: str, *extra: str) -> dict:
+    """Run the page's hash-driven test hook in headless Chromium and return its JSON."""
+    url_page = page.with_name(page.name)  # same file; the fragment goes on the URI
+    r = _run_chromium_uri(exe, url_page.as_uri() + "#" + fragment, tmp, "--dump-dom", *extra)
+    assert _console_errors(r.stderr) == [], _console_errors(r.stderr)
+    m = re.search(r'<pre id="robocell-test">(.*?)</pre>', r.stdout, flags=re.S)
+    assert m, r.stdout[-2000:] + r.stderr[-2000:]
+    import html
+
+    return json.loads(html.unescape(m.group(1)))
+
+
+def _run_chromium_uri(exe: str, uri: str, tmp: Path, *extra: str):
+    """As test_cell_report._run_chromium, for a URI with a fragment, with software WebGL."""
+    import os
+    import subprocess
+
+    cmd = [
+        exe,
+        "--headless",
+        "--no-sandbox",
+        *SWIFTSHADER,
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+        "--no-first-run",
+        "--disable-extensions",
+        f"--user-data-dir={tmp / 'profile'}",
+        "--enable-logging=stderr",
+        "--v=0",
+        *extra,
+        uri,
+    ]
+    env = {**os.environ, "HOME": str(tmp)}
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=90, env=env)
+
+
+def test_page_poses_equal_fk_of_the_planned_joint_values(chromium, tmp_path, demo, demo_page, demo_dict):
+    scene = cell_scene(demo_dict)
+    seg = scene["tracks"]["robot"][3]
+    times = [
+        0.0,
+        seg["start"] + seg["t"][10],  # a sample of the planned motion
+        seg["start"] + 0.37 * seg["t"][-1],  # between two samples
+        0.5 * (seg["end"] + scene["tracks"]["robot"][4]["start"]),  # at rest between moves
+        scene["duration"] - 1.0,
+    ]
+    out = _page_test(chromium, demo_page, tmp_path, "test=poses:" + ",".join(repr(t) for t in times))
+    robot = demo.plan.robot
+    assert len(out["poses"]) == len(times)
+    for item in out["poses"]:
+        q = pose_at(scene, "robot", item["t"])
+        got = np.asarray(item["poses"]["robot"])
+        assert got.shape == (robot.n + 2, 4, 4)
+        np.testing.assert_allclose(got[:-1], robot.fkine_all(q), atol=1e-9, rtol=0)
+        np.testing.assert_allclose(got[-1], robot.fkine(q), atol=1e-9, rtol=0)
+    # At a sample time the shown joint values are the planned ones exactly.
+    k = next(i for i, m in enumerate(demo_dict["moves"]) if m["index"] == 7)
+    sample_q = np.asarray(demo_dict["moves"][k]["samples"]["q"][10])
+    np.testing.assert_allclose(
+        np.asarray(out["poses"][1]["poses"]["robot"][-1]), robot.fkine(sample_q), atol=1e-9
+    )
+
+
+def _shot(chromium: str, page: Path, tmp: Path, t: float, name: str) -> np.ndarray:
+    import matplotlib.image
+
+    png = tmp / f"{name}.png"
+    r = _run_chromium_uri(
+        chromium,
+        page.as_uri() + f"#t={t}",
+        tmp,
+        f"--screenshot={png}",
+        WINDOW,
+        "--hide-scrollbars",
+        "--virtual-time-budget=2000",
+    )
+    assert png.is_file(), r.stderr[-2000:]
+    assert _console_errors(r.stderr) == []
+    return matplotlib.image.imread(png)[..., :3]
+
+
+WINDOW = "--window-size=1280,1500"
+
+
+def test_canvas_not_blank_and_moves_where_the_robot_is(chromium, tmp_path, demo_page, demo_dict):
+    scene = cell_scene(demo_dict)
+    t1 = scene["tracks"]["robot"][0]["start"] + 1.0
+    t2 = scene["tracks"]["robot"][3]["start"] + 3.0
+    a = _shot(chromium, demo_page, tmp_path, t1, "a")
+    b = _shot(chromium, demo_page, tmp_path, t2, "b")
+    info = _page_test(chromium, demo_page, tmp_path, f"test=screen;screenat:{t1},{t2}", WINDOW)
+    x0, y0, x1, y1 = (round(v) for v in info["screen"]["canvas"])
+    assert x1 - x0 > 600 and y1 - y0 > 400 and y1 <= a.shape[0], info
+    canvas = a[y0:y1, x0:x1]
+    rgb = np.round(canvas * 255).astype(np.uint32)
+    colours = len(np.unique((rgb[..., 0] << 16) | (rgb[..., 1] << 8) | rgb[..., 2]))
+    assert colours > 300, f"the 3D canvas looks blank: {colours} colours"
+    # The robot's orange links cover part of the canvas.
+    orange = (
+        (canvas[..., 0] > 0.75) & (canvas[..., 1] > 0.35) & (canvas[..., 1] < 0.7) & (canvas[..., 2] < 0.3)
+    )
+    assert orange.sum() > 500
+    # Two times differ, and where they differ is where the robot is at one time or the other.
+    diff = np.abs(a[y0:y1, x0:x1] - b[y0:y1, x0:x1]).max(axis=2) > 0.1
+    assert diff.sum() > 500
+    ys, xs = np.nonzero(diff)
+    pad = 80  # link radius and the tool beyond the frame origins, in px
+    inside = np.zeros(len(xs), bool)
+    for at in info["screenat"]:
+        bx0, by0, bx1, by1 = at["robot"]
+        inside |= (
+            (xs + x0 >= bx0 - pad) & (xs + x0 <= bx1 + pad) & (ys + y0 >= by0 - pad) & (ys + y0 <= by1 + pad)
+        )
+    assert inside.mean() > 0.9, f"only {inside.mean():.0%} of the changed pixels are near the robot"
+
+
+def test_gantt_click_moves_the_scene(chromium, tmp_path, demo_page, demo_dict):
+    gantt = demo_dict["timing"]["gantt"]
+    k = next(
+        i for i, g in enumerate(gantt) if g["resource"] == "robot" and g["kind"] == "moving_loaded" and i > 4
+    )
+    out = _page_test(chromium, demo_page, tmp_path, f"t=1.0&test=click:gantt-bar-{k}")
+    assert out["click"]["found"]
+    assert out["click"]["time"] == pytest.approx(gantt[k]["start"], abs=1e-9)
+    assert out["click"]["slider"] == pytest.approx(gantt[k]["start"], abs=0.01)
+    # The red line on the chart stands at the shown time.
+    g = out["gantt"]
+    assert out["click"]["cursor_x"] == pytest.approx(g["x0"] + g["scale"] * gantt[k]["start"], abs=1e-6)
+    assert g["scale"] > 0
+
+
+def test_several_robot_net_labels_do_not_overlap(chromium, tmp_path, two):
+    index = write_report(two.to_dict(), tmp_path / "two")
+    out = _page_test(chromium, index, tmp_path, 'test=boxes:[id^="petri-label-"]')
+    boxes = out["boxes"]
+    net = two.to_dict()["petri"]
+    assert len(boxes) == len(net["places"]) + len(net["transitions"])
+    overlaps = []
+    for i, a in enumerate(boxes):
+        for b in boxes[i + 1 :]:
+            ax0, ay0, ax1, ay1 = a["box"]
+            bx0, by0, bx1, by1 = b["box"]
+            if ax0 < bx1 and bx0 < ax1 and ay0 < by1 and by0 < ay1:
+                overlaps.append((a["text"], b["text"]))
+    assert overlaps == []
+    assert all(a["box"][2] > a["box"][0] for a in boxes)
+
+
+def test_demo_report_is_small_and_renders_quickly(chromium, tmp_path, demo_page):
+    assert demo_page.stat().st_size < 5 * 2**20
+    # The page's own time from the start of loading to its first 3D frame (best of two
+    # loads: the browser's start-up is not the page's, and the machine may be shared).
+    ready = [_page_test(chromium, demo_page, tmp_path, "test=screen")["ready_ms"] for _ in range(2)]
+    assert min(ready) < 3000, ready
+
+
+def test_robot_page_renders(chromium, tmp_path):
+    page = ViewDisplay(robot_scene(Robot.load("puma560"), np.radians([0, -30, 30, 0, 45, 0]))).save(
+        tmp_path / "puma.html"
+    )
+    out = _page_test(chromium, page, tmp_path, "test=poses:0")
+    got = np.asarray(out["poses"][0]["poses"]["robot"])
+    robot = Robot.load("puma560")
+    q = np.radians([0, -30, 30, 0, 45, 0])
+    np.testing.assert_allclose(got[:-1], robot.fkine_all(q), atol=1e-9)
+    r = _run_chromium(chromium, page, tmp_path, "--dump-dom")
+    assert 'data-view-ready="yes"' in r.stdout
