@@ -407,3 +407,105 @@ def test_robot_page_renders(chromium, tmp_path):
     np.testing.assert_allclose(got[:-1], robot.fkine_all(q), atol=1e-9)
     r = _run_chromium(chromium, page, tmp_path, "--dump-dom")
     assert 'data-view-ready="yes"' in r.stdout
+
+
+# ---------------------------------------------------------------------------- URDF visuals
+
+
+def _write_box_stl(path: Path, size: tuple[float, float, float]) -> None:
+    """A box [0, size] as a binary STL (12 triangles with outward normals)."""
+    import struct
+
+    v = np.array([[x, y, z] for x in (0, size[0]) for y in (0, size[1]) for z in (0, size[2])], float)
+    faces = [(0, 1, 3), (0, 3, 2), (4, 6, 7), (4, 7, 5), (0, 4, 5), (0, 5, 1)]
+    faces += [(2, 3, 7), (2, 7, 6), (0, 2, 6), (0, 6, 4), (1, 5, 7), (1, 7, 3)]
+    centre = v.mean(axis=0)
+    with open(path, "wb") as f:
+        f.write(b"\0" * 80 + struct.pack("<I", len(faces)))
+        for a, b, c in faces:
+            n = np.cross(v[b] - v[a], v[c] - v[a])
+            n /= np.linalg.norm(n)
+            if n @ (v[a] - centre) < 0:  # outward, in the winding's order
+                b, c, n = c, b, -n
+            f.write(struct.pack("<3f", *n))
+            for k in (a, b, c):
+                f.write(struct.pack("<3f", *v[k]))
+            f.write(b"\0\0")
+
+
+URDF = """<?xml version="1.0"?>
+<robot name="arm">
+  <link name="world"><visual><origin xyz="0 0 0.05"/>
+    <geometry><box size="0.3 0.3 0.1"/></geometry></visual></link>
+  <link name="base"/>
+  <joint name="mount" type="fixed"><parent link="world"/><child link="base"/><origin xyz="0 0 0.5"/></joint>
+  <link name="l1"><visual><origin xyz="0 0 0.2"/><geometry><cylinder radius="0.05" length="0.4"/></geometry>
+    <material name="grey"><color rgba="0.5 0.5 0.5 1"/></material></visual></link>
+  <link name="l2"><visual><origin xyz="0 -0.03 -0.03"/>
+    <geometry><mesh filename="package://my_arm/meshes/upper.stl"/></geometry></visual>
+    <visual><geometry><mesh filename="../meshes/missing.stl"/></geometry></visual></link>
+  <link name="tip"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><origin xyz="0 0 0.1"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="10" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0 0 0.4"/>
+    <axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="10" velocity="1"/></joint>
+  <joint name="tipj" type="fixed"><parent link="l2"/><child link="tip"/><origin xyz="0.4 0 0"/></joint>
+</robot>
+"""
+
+
+@pytest.fixture
+def urdf_arm(tmp_path):
+    """A ROS-style package: my_arm/urdf/arm.urdf naming package://my_arm/meshes/upper.stl."""
+    (tmp_path / "my_arm" / "urdf").mkdir(parents=True)
+    (tmp_path / "my_arm" / "meshes").mkdir()
+    _write_box_stl(tmp_path / "my_arm" / "meshes" / "upper.stl", (0.4, 0.06, 0.06))
+    path = tmp_path / "my_arm" / "urdf" / "arm.urdf"
+    path.write_text(URDF, encoding="utf-8")
+    return path
+
+
+def test_urdf_visuals_hang_on_their_frames(urdf_arm):
+    from robocell.view.urdf_meshes import resolve_mesh
+
+    robot = Robot.load(urdf_arm)
+    s = robot_scene(robot, [0.5, -0.7], urdf=urdf_arm)
+    by_frame: dict[str, list[dict]] = {}
+    for o in s["objects"]:
+        parts = o["path"].split("/")
+        if parts[1] == "robots":
+            by_frame.setdefault(parts[3], []).append(o["object"])
+
+    def origin(obj):
+        return np.asarray(obj["object"]["matrix"]).reshape(4, 4).T[:3, 3]
+
+    # The root link's box hangs on frame 0 through the inverse of the base (the fixed
+    # mount Tz(0.5)): 0.05 above the root is 0.45 below frame 0.
+    (box,) = by_frame["frame_0"]
+    assert box["geometries"][0]["type"] == "BoxGeometry"
+    np.testing.assert_allclose(origin(box), [0, 0, -0.45], atol=1e-12)
+    np.testing.assert_allclose(robot.base[:3, 3], [0, 0, 0.5], atol=1e-12)
+    (cyl,) = by_frame["frame_1"]
+    assert cyl["geometries"][0]["type"] == "CylinderGeometry" and cyl["materials"][0]["color"] == 0x7F7F7F
+    (mesh,) = by_frame["frame_2"]
+    g = mesh["geometries"][0]
+    assert g["type"] == "_meshfile_geometry" and g["format"] == "stl" and g["encoding"] == "base64"
+    np.testing.assert_allclose(origin(mesh), [0, -0.03, -0.03], atol=1e-12)
+    assert s["skipped"] == ["mesh ../meshes/missing.stl: file not found"]
+    assert (
+        resolve_mesh("package://my_arm/meshes/upper.stl", urdf_arm)
+        == urdf_arm.parent.parent / "meshes" / "upper.stl"
+    )
+    assert resolve_mesh("../meshes/upper.stl", urdf_arm).is_file()
+
+
+def test_urdf_page_renders_with_its_meshes(chromium, tmp_path, urdf_arm, cli):
+    out = tmp_path / "arm.html"
+    r = cli("view", str(urdf_arm), "--q", "30,-40", "--deg", "-o", str(out), "--no-open")
+    assert r.returncode == 0 and "not drawn: mesh ../meshes/missing.stl" in r.stderr
+    res = _page_test(chromium, out, tmp_path, "test=poses:0;screen")
+    robot = Robot.load(urdf_arm)
+    q = np.radians([30, -40])
+    np.testing.assert_allclose(
+        np.asarray(res["poses"][0]["poses"]["robot"])[:-1], robot.fkine_all(q), atol=1e-9
+    )

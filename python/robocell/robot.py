@@ -262,13 +262,14 @@ class Robot(IKMethods, DynamicsMethods):
 
         return plot_robot(self, q, ax=ax, out=out)
 
-    def view(self, q: ArrayLike | None = None) -> Any:
+    def view(self, q: ArrayLike | None = None, urdf: str | PathLike[str] | None = None) -> Any:
         """The arm in the interactive 3D viewer at joint values ``q`` (rad / m; default
         zeros): a :class:`robocell.view.ViewDisplay` that Jupyter shows inline and whose
-        ``save(path)`` writes a self-contained page (docs/view.md)."""
+        ``save(path)`` writes a self-contained page (docs/view.md). ``urdf``: the URDF this
+        robot was loaded from, to draw its visual meshes instead of capsules."""
         from robocell.view import ViewDisplay, robot_scene
 
-        return ViewDisplay(robot_scene(self, None if q is None else _vector(q, self.n)))
+        return ViewDisplay(robot_scene(self, None if q is None else _vector(q, self.n), urdf=urdf))
 
 
 __all__ = ["Robot"]

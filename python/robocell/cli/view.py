@@ -62,7 +62,10 @@ def view(args: argparse.Namespace) -> int:
 
         robot = Robot.load(args.target)
         q = joint_values(robot, parse_floats(args.q, "--q"), args.deg, args.mm) if args.q else None
-        scene = robot_scene(robot, q)
+        urdf = Path(args.target) if Path(args.target).suffix.lower() == ".urdf" else None
+        scene = robot_scene(robot, q, urdf=urdf)
+        for what in scene.get("skipped", []):
+            print(f"robocell: warning: not drawn: {what}", file=sys.stderr)
         name = Path(args.target).stem if Path(args.target).suffix else args.target
     out = Path(args.out) if args.out else Path(f"{name}-view.html")
     if out.exists() and not args.force:

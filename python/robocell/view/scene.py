@@ -228,8 +228,12 @@ def _offset_link(start: Array, end: Array, r: float, colour: int) -> list[dict[s
 # ---------------------------------------------------------------------------- scenes
 
 
-def _robot_entry(rid: str, chain: Mapping[str, Any]) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+def _robot_entry(
+    rid: str, chain: Mapping[str, Any], visuals: Sequence[Sequence[dict[str, Any]]] | None = None
+) -> tuple[dict[str, Any], list[dict[str, Any]]]:
     geo = robot_geometry(chain)
+    if visuals is not None:  # the URDF's own visuals on frames 0 … n; the gripper stays
+        geo = [list(v) for v in visuals] + [geo[-1]]
     prefix = f"/robots/{rid or 'robot'}"
     links, objects = [], []
     for k, objs in enumerate(geo):
@@ -240,16 +244,26 @@ def _robot_entry(rid: str, chain: Mapping[str, Any]) -> tuple[dict[str, Any], li
     return {"id": rid, "chain": dict(chain), "links": links}, objects
 
 
-def robot_scene(robot: Any, q: Any = None, title: str | None = None) -> dict[str, Any]:
-    """The scene of one robot standing at ``q`` (rad / m; default zeros), with its
-    frames' axes and the floor (module docstring)."""
+def robot_scene(robot: Any, q: Any = None, title: str | None = None, urdf: Any = None) -> dict[str, Any]:
+    """The scene of one robot standing at ``q`` (rad / m; default zeros) on the floor
+    (module docstring). With ``urdf`` (the path of the URDF the robot was loaded from)
+    the links are drawn from its visuals — meshes (STL, Collada), boxes, cylinders,
+    spheres — instead of the capsules (:mod:`robocell.view.urdf_meshes`); what could not be
+    drawn is listed under ``"skipped"``."""
     chain = chain_dict(robot)
     q0 = np.zeros(robot.n) if q is None else np.asarray(q, dtype=float)
     if q0.shape != (robot.n,):
         from robocell.errors import InputError
 
         raise InputError(f"q has {q0.size} values, {robot.name} has {robot.n} joints")
-    entry, objects = _robot_entry("robot", chain)
+    skipped: list[str] = []
+    visuals = None
+    if urdf is not None:
+        from robocell.view.urdf_meshes import urdf_visuals
+
+        uv = urdf_visuals(urdf, robot.n)
+        visuals, skipped = uv.frames, uv.skipped
+    entry, objects = _robot_entry("robot", chain, visuals)
     # The extent: the frames at q, and the base ± the offsets' total length.
     frames = robot.fkine_all(q0)[:, :3, 3]
     reach = link_size(chain) / 0.04
@@ -268,6 +282,7 @@ def robot_scene(robot: Any, q: Any = None, title: str | None = None) -> dict[str
         "duration": 0.0,
         "events": [],
         "extent": [lo.tolist(), hi.tolist()],
+        "skipped": skipped,
     }
 
 

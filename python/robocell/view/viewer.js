@@ -93,6 +93,13 @@
     viewer.set_property(["Background"], "bottom_color", [0.80, 0.84, 0.88]);
     const t0 = performance.now();
     for (const o of scene.objects) {
+      for (const g of o.object.geometries || []) {
+        // STL meshes travel as base64 in the JSON; Meshcat's loader reads their bytes.
+        if (g.type === "_meshfile_geometry" && g.encoding === "base64") {
+          g.data = Uint8Array.from(atob(g.data), (ch) => ch.charCodeAt(0));
+          delete g.encoding;
+        }
+      }
       viewer.handle_command({ type: "set_object", path: "/meshcat" + o.path, object: o.object });
     }
     this.objectsMs = performance.now() - t0;
