@@ -3,9 +3,10 @@
 :func:`write_report` turns the planner's result dict (schema in ``docs/cell.md``, "The
 report") into ``out_dir/index.html`` and ``out_dir/result.json``. The page needs nothing
 from the network: figures are inline SVG drawn by matplotlib (:mod:`robocell.cell.report_plots`),
-the CSS is inline and the only script is one line that marks the page as loaded.
+the CSS is inline, and the scripts are inline too: the 3D view (:mod:`robocell.view`, Meshcat's
+three.js bundle and robocell's viewer script) and one line that marks the page as loaded.
 
-Sections, each ``<section id=...>`` with an ``<h2>``: ``summary``, ``layout``, ``moves``,
+Sections, each ``<section id=...>`` with an ``<h2>``: ``summary``, ``view``, ``layout``, ``moves``,
 ``joints``, ``forces``, ``variants``, ``petri``, ``timing``, ``warnings``. A section whose
 data is missing says "not available"; a section that cannot be drawn from malformed
 data says so with the reason (also listed under warnings) and the rest of the page is
