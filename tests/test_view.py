@@ -8,6 +8,7 @@ several-robot net's labels do not overlap, the demo report is small and quick.""
 from __future__ import annotations
 
 import json
+import os
 import re
 from pathlib import Path
 
@@ -125,6 +126,29 @@ def test_several_robots_move_at_once(two):
     # Each robot's base is its own.
     b1, b2 = (np.asarray(rb["chain"]["base"]) for rb in s["robots"])
     assert np.linalg.norm(b1[:3, 3] - b2[:3, 3]) == pytest.approx(1.2)
+
+
+def test_obstacle_boxes_stand_on_their_footprints(root):
+    from robocell.cell import plan_cell
+
+    d = plan_cell(root / "examples" / "cells" / "group_cell.yaml").to_dict()
+    s = cell_scene(d)
+    boxes = [o["object"] for o in s["objects"] if o["path"].startswith("/cell/obstacles/")]
+    assert len(boxes) == len(d["layout"]["obstacles"]) > 0
+    for ob, obj in zip(d["layout"]["obstacles"], boxes, strict=True):
+        T = np.asarray(obj["object"]["matrix"]).reshape(4, 4).T
+        g = obj["geometries"][0]
+        assert np.linalg.det(T[:3, :3]) == pytest.approx(1.0)  # right-handed: the box is not mirrored
+        ring, (z0, z1) = np.asarray(ob["footprint"]), ob["z"]
+        np.testing.assert_allclose(T[:3, 3], [*ring.mean(axis=0), (z0 + z1) / 2], atol=1e-9)
+        assert g["depth"] == pytest.approx(z1 - z0)
+        corners = [
+            T[:3, :3] @ np.array([sx * g["width"], sy * g["height"], -g["depth"]]) / 2 + T[:3, 3]
+            for sx in (-1, 1)
+            for sy in (-1, 1)
+        ]
+        for c in corners:  # every bottom corner is a footprint corner
+            assert min(np.linalg.norm(ring - c[:2], axis=1)) < 1e-9 and c[2] == pytest.approx(z0)
 
 
 def test_collision_words_become_events():
@@ -253,7 +277,6 @@ def _page_test(exe: str, page: Path, tmp: Path, fragment: str, *extra: str) -> d
 
 def _run_chromium_uri(exe: str, uri: str, tmp: Path, *extra: str):
     """As test_cell_report._run_chromium, for a URI with a fragment, with software WebGL."""
-    import os
     import subprocess
 
     cmd = [
@@ -405,8 +428,6 @@ def test_demo_report_is_small_and_renders_quickly(chromium, tmp_path, demo_page)
     ready = [_page_test(chromium, demo_page, tmp_path, "test=screen")["ready_ms"] for _ in range(2)]
     # 3 s on a machine with a core per runnable process; a shared machine (load average
     # above the core count, e.g. other builds running) stretches wall time by that factor.
-    import os
-
     stretch = max(1.0, os.getloadavg()[0] / (os.cpu_count() or 1))
     assert min(ready) < 3000 * stretch, (ready, f"load stretch {stretch:.1f}")
 

@@ -379,9 +379,10 @@ def cell_scene(result: Mapping[str, Any]) -> dict[str, Any]:
         z = _arr(ob.get("z"), 1)
         if ring is None or ring.shape != (4, 2) or z is None or z.size != 2:
             continue
-        # The footprint is the bottom face in order around it: a box in its own frame.
-        ex = ring[1] - ring[0]
-        ey = ring[3] - ring[0]
+        # The footprint is the bottom face in order around it, (lo, lo) → (lo, hi) → (hi, hi)
+        # → (hi, lo) of the box's own x, y: a box in its own (right-handed) frame.
+        ex = ring[3] - ring[0]
+        ey = ring[1] - ring[0]
         T = np.eye(4)
         lx, ly = float(np.linalg.norm(ex)), float(np.linalg.norm(ey))
         if lx < 1e-9 or ly < 1e-9:
@@ -390,7 +391,7 @@ def cell_scene(result: Mapping[str, Any]) -> dict[str, Any]:
         T[:3, 2] = np.cross(T[:3, 0], T[:3, 1])
         T[:2, 3], T[2, 3] = ring[0], z[0]
         objects.append(
-            {"path": f"/cell/obstacles/o{k}", "object": box([0, 0, 0], [lx, ly, z[1] - z[0]], BODY, T, 0.55)}
+            {"path": f"/cell/obstacles/o{k}", "object": box([0, 0, 0], [lx, ly, z[1] - z[0]], BODY, T, 0.4)}
         )
         labels.append(
             {
