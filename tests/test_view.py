@@ -545,3 +545,14 @@ def test_urdf_page_renders_with_its_meshes(chromium, tmp_path, urdf_arm, cli):
     np.testing.assert_allclose(
         np.asarray(res["poses"][0]["poses"]["robot"])[:-1], robot.fkine_all(q), atol=1e-9
     )
+
+
+def test_a_cell_robot_from_urdf_keeps_its_meshes(urdf_arm):
+    from robocell.view.chain import view_robot
+
+    robot = Robot.load(urdf_arm)
+    layout_robot = {"name": "arm", "base": robot.base.tolist(), **view_robot(robot, urdf=urdf_arm)}
+    s = cell_scene({"layout": {"robot": layout_robot, "equipment": []}})
+    kinds = [o["object"]["geometries"][0]["type"] for o in s["objects"] if "/frame_2/" in o["path"]]
+    assert kinds == ["_meshfile_geometry"]
+    json.dumps(layout_robot)  # result.json can hold it

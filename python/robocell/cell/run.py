@@ -291,10 +291,16 @@ def _layout(r: CellResult) -> dict[str, Any]:
             "name": plan.robot.name,
             "base": _list(plan.robot.base),
             "reach": robot_reach(plan.robot),
-            **view_robot(plan.robot),
+            **view_robot(plan.robot, urdf=_urdf_file(lc)),
         },
         "obstacles": [_footprint(b) for b in cell_boxes(lc).boxes if b.name != "the floor"],
     }
+
+
+def _urdf_file(lc: LoadedCell) -> Path | None:
+    """The URDF the cell's robot was loaded from (its visuals are drawn in the 3D view), or None."""
+    candidate = lc.base_dir / lc.cell.the_robot.model
+    return candidate if candidate.suffix.lower() == ".urdf" and candidate.is_file() else None
 
 
 def _footprint(b: Box) -> dict[str, Any]:

@@ -125,10 +125,17 @@ def horizontal_reach(robot: Robot, samples: int = 20_000, refine: int = 400) -> 
     return best
 
 
-def view_robot(robot: Robot) -> dict[str, Any]:
+def view_robot(robot: Robot, urdf: Any = None) -> dict[str, Any]:
     """The keys a cell result's ``layout.robot`` gets for the viewer and the plan view:
-    ``chain`` (:func:`chain_dict`) and ``horizontal_reach`` (m, :func:`horizontal_reach`)."""
-    return {"horizontal_reach": horizontal_reach(robot), "chain": chain_dict(robot)}
+    ``chain`` (:func:`chain_dict`) and ``horizontal_reach`` (m, :func:`horizontal_reach`);
+    with ``urdf`` (the path of the URDF the robot came from) also ``visuals``, its visual
+    meshes per frame 0 … n (:func:`robocell.view.urdf_meshes.urdf_visuals`)."""
+    out: dict[str, Any] = {"horizontal_reach": horizontal_reach(robot), "chain": chain_dict(robot)}
+    if urdf is not None:
+        from robocell.view.urdf_meshes import urdf_visuals
+
+        out["visuals"] = urdf_visuals(urdf, robot.n).frames
+    return out
 
 
 __all__ = ["chain_dict", "chain_fk", "horizontal_reach", "view_robot"]

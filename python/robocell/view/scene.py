@@ -333,7 +333,8 @@ def cell_scene(result: Mapping[str, Any]) -> dict[str, Any]:
         if not chain:
             continue
         rid = str(rb.get("id") or "")
-        entry, objs = _robot_entry(rid, chain)
+        visuals = rb.get("visuals")  # a URDF robot's own visuals (robocell.view.urdf_meshes)
+        entry, objs = _robot_entry(rid, chain, visuals if isinstance(visuals, list) else None)
         robots.append(entry)
         objects += objs
         size = max(size, link_size(chain))
