@@ -151,8 +151,8 @@ def test_obstacle_boxes_stand_on_their_footprints(root):
             assert min(np.linalg.norm(ring - c[:2], axis=1)) < 1e-9 and c[2] == pytest.approx(z0)
 
 
-def test_collision_words_become_events():
-    r = {
+def _collision_result():
+    return {
         "layout": {"robot": {"name": "ur5", "chain": chain_dict(Robot.load("ur5"))}, "equipment": []},
         "moves": [
             {
@@ -160,7 +160,7 @@ def test_collision_words_become_events():
                 "source": "A",
                 "target": "B",
                 "samples": {
-                    "t": [0.0, 1.0],
+                    "t": [0.0, 3.0],
                     "q": [[0.0] * 6, [0.1] * 6],
                     "tool_xyz": [[0.3, 0, 0.5], [0.4, 0, 0.5]],
                 },
@@ -171,7 +171,10 @@ def test_collision_words_become_events():
             }
         ],
     }
-    s = cell_scene(r)
+
+
+def test_collision_words_become_events():
+    s = cell_scene(_collision_result())
     assert len(s["events"]) == 1
     ev = s["events"][0]
     assert ev["time"] == pytest.approx(0.5) and ev["xyz"] == pytest.approx([0.35, 0.0, 0.48])
@@ -556,3 +559,13 @@ def test_a_cell_robot_from_urdf_keeps_its_meshes(urdf_arm):
     kinds = [o["object"]["geometries"][0]["type"] for o in s["objects"] if "/frame_2/" in o["path"]]
     assert kinds == ["_meshfile_geometry"]
     json.dumps(layout_robot)  # result.json can hold it
+
+
+def test_collision_is_highlighted_at_its_time(chromium, tmp_path):
+    from robocell.view import write_view
+
+    page = write_view(cell_scene(_collision_result()), tmp_path / "hit.html")
+    at = _page_test(chromium, page, tmp_path, "t=0.5&test=screen")["screen"]
+    assert at["alarm"].startswith("move 1: collision: the arm comes 28.3 mm inside the clearance of M2 table")
+    away = _page_test(chromium, page, tmp_path, "t=2.0&test=screen")["screen"]
+    assert away["alarm"] == ""

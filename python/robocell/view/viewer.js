@@ -312,7 +312,12 @@
       if (what === "screen") {
         view.viewer.render();
         const r = view.viewer.renderer.domElement.getBoundingClientRect();
-        out.screen = { robot: view.robotScreenBox(), canvas: [r.left + scrollX, r.top + scrollY, r.right + scrollX, r.bottom + scrollY], time: view.time };
+        out.screen = {
+          robot: view.robotScreenBox(),
+          canvas: [r.left + scrollX, r.top + scrollY, r.right + scrollX, r.bottom + scrollY],
+          time: view.time,
+          alarm: view.alarm.style.display === "none" ? "" : view.alarm.textContent,
+        };
       }
       if (what === "boxes") {
         out.boxes = Array.from(document.querySelectorAll(arg)).map((e) => {
