@@ -623,9 +623,9 @@ def layered_layout(
     control points of its route through the layers it spans. igraph fixes the layers and
     the order within each layer; the x positions are then packed in that order with each
     node's label to its right — a node takes its circle plus its label (``label_width``
-    pt, default estimated from the text), a route's control point a few points — and
-    each layer is centred. So labels of one layer cannot overlap, and layers are
-    :data:`_NET_VGAP` apart, more than a line of text."""
+    pt, default estimated from the text), a route's control point a few points — each
+    item at igraph's x where that leaves room, else pushed right. So labels of one layer
+    cannot overlap, and layers are :data:`_NET_VGAP` apart, more than a line of text."""
     import igraph
 
     index = {v: k for k, v in enumerate(nodes)}
@@ -645,26 +645,22 @@ def layered_layout(
             layers.setdefault(round(float(y)), []).append((float(x), ("route", k, j)))
     pos: dict[str, tuple[float, float]] = {}
     cps: dict[int, dict[int, tuple[float, float]]] = {}
+    unit = 24.0  # pt per unit of igraph's x: where room allows, its alignment of long arcs is kept
     for layer, items in layers.items():
         items.sort(key=lambda it: it[0])
-        placed, cursor = [], 0.0
-        for _, item in items:
-            if item[0] == "node":
-                left, right = (
-                    _NET_BAR[0] / 2,
-                    _NET_BAR[0] / 2 + 3.0 + widths.get(item[1], _text_width(item[1])),
-                )
-            else:
-                left = right = 4.0
-            placed.append((cursor + left, item))
-            cursor += left + right + 8.0
-        shift = cursor / 2
+        cursor = -math.inf
         y = layer * _NET_VGAP
-        for x, item in placed:
+        for gx, item in items:
+            left = right = 4.0
             if item[0] == "node":
-                pos[item[1]] = (x - shift, y)
+                left = _NET_BAR[0] / 2
+                right = left + 3.0 + widths.get(item[1], _text_width(item[1]))
+            x = max(gx * unit, cursor + left)
+            cursor = x + right + 8.0
+            if item[0] == "node":
+                pos[item[1]] = (x, y)
             else:
-                cps.setdefault(item[1], {})[item[2]] = (x - shift, y)
+                cps.setdefault(item[1], {})[item[2]] = (x, y)
     routes = {k: [c[j] for j in sorted(c)] for k, c in cps.items()}
     return pos, routes
 
