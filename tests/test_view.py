@@ -213,6 +213,8 @@ def test_report_reasons_reach_numbers_and_side_view(demo_dict):
     # Every rejected variant says why: the straight variant is faster but breaks a limit.
     assert "leaves a joint limit: elbow acceleration 327 &gt; 275 °/s²" in variants
     assert variants.count("worse by the criterion: duration") >= 6
+    # The moves are numbered 1 … n here too (the summary's count), not by cycle step.
+    assert re.findall(r"<h3>move (\d+) ", variants) == [str(k) for k in range(1, 7)]
     n_rejected = sum(1 for m in demo_dict["moves"] for v in m["variants"] if not v["chosen"])
     assert n_rejected == sum(1 for m in demo_dict["moves"] for v in m["variants"] if v["rejected"])
     layout = page.split('<section id="layout">', 1)[1].split("</section>", 1)[0]

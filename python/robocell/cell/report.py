@@ -328,8 +328,11 @@ def _n_joints(result: Mapping[str, Any]) -> int:
     return n
 
 
-def _move_where(m: Mapping[str, Any]) -> str:
-    return f"move {m.get('index', '?')} ({m.get('source', '?')} → {m.get('target', '?')})"
+def _move_where(m: Mapping[str, Any], number: int | None = None) -> str:
+    """ "move k (A → B)", k the move's number 1 … n as the summary counts the moves (its
+    position in ``moves``) when given, else its cycle step."""
+    k = number if number is not None else m.get("index", "?")
+    return f"move {k} ({m.get('source', '?')} → {m.get('target', '?')})"
 
 
 # ---------------------------------------------------------------------------- sections
@@ -740,7 +743,7 @@ def _variants(r: Mapping[str, Any]) -> str:
     moves = [_dict(m) for m in _list(r.get("moves"))]
     crit = _dict(r.get("cell")).get("criterion")
     out = [_branches(r)] if r.get("branches") else []
-    for m in moves:
+    for number, m in enumerate(moves, start=1):
         vs = [_dict(v) for v in _list(m.get("variants"))]
         if not vs:
             continue
@@ -760,7 +763,7 @@ def _variants(r: Mapping[str, Any]) -> str:
                 ]
             )
             cls.append("best" if chosen else "")
-        out.append(f"<h3>{_e(_move_where(m))}</h3>")
+        out.append(f"<h3>{_e(_move_where(m, number))}</h3>")
         out.append(
             _table(
                 [
@@ -1107,7 +1110,9 @@ def _warnings(r: Mapping[str, Any], problems: Sequence[str]) -> str:
     failures = [_dict(f) for f in _list(r.get("failures"))]
     fitness = _dict(r.get("fitness"))
     moves = [_dict(m) for m in _list(r.get("moves"))]
-    viol = [(_move_where(m), str(v)) for m in moves for v in _list(m.get("violations"))]
+    viol = [
+        (_move_where(m, k), str(v)) for k, m in enumerate(moves, start=1) for v in _list(m.get("violations"))
+    ]
     deadlocks = [str(d) for d in _list(_dict(r.get("petri")).get("deadlocks"))]
     if failures:
         out.append('<h3 class="bad">Failures</h3>')
