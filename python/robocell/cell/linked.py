@@ -575,6 +575,12 @@ class LinkedResult:
 
         return "\n".join(summary_lines(self.to_dict()))
 
+    def _repr_html_(self) -> str:
+        """Jupyter: the cell's 3D view, every robot moving at once (docs/view.md)."""
+        from robocell.view import ViewDisplay, cell_scene
+
+        return ViewDisplay(cell_scene(self.to_dict()))._repr_html_()
+
 
 def plan_linked(lc: LoadedCell, scene: str | None = None, progress: Progress | None = None) -> LinkedResult:
     """Plan every station of a several-robot cell (``scene`` overrides every robot's),

@@ -121,14 +121,14 @@ def layout_svg(
     pts: list[np.ndarray] = []
     equipment = layout.get("equipment") or []
     robot = layout.get("robot") or {}
-    reach_mm = float(robot["reach"]) * 1000.0 if robot.get("reach") is not None else None
+    reach_mm = plan_reach(robot)
     scale = 0.12 * (reach_mm if reach_mm else 1000.0)
 
     for k, rb in enumerate(layout.get("robots") or [robot]):
         base = _arr(rb.get("base"), 2)
         if base is None or base.shape != (4, 4):
             continue
-        reach = float(rb["reach"]) * 1000.0 if rb.get("reach") is not None else None
+        reach = plan_reach(rb)
         bx, by = base[0, 3] * 1000.0, base[1, 3] * 1000.0
         ax.plot([bx], [by], "s", color="0.15", ms=10, zorder=5, label="robot base" if k == 0 else None)
         name = f"{rb['id']} {rb.get('name') or ''}" if rb.get("id") else str(rb.get("name") or "robot")
@@ -220,7 +220,7 @@ def layout_svg(
             pts.append(a[:2] * 1000)
 
     seen: set[bool] = set()
-    for m in moves:
+    for number, m in enumerate(moves, start=1):
         xyz = _arr((m.get("samples") or {}).get("tool_xyz"), 2)
         if xyz is None or xyz.shape[1] < 2:
             continue
@@ -236,9 +236,9 @@ def layout_svg(
             label=None if loaded in seen else ("move with a part" if loaded else "move empty"),
         )
         seen.add(loaded)
-        mid = xy[len(xy) // 2]
+        mid = xy[len(xy) // 2]  # the number sits at the middle sample of the tool path
         ax.annotate(
-            str(m.get("index", "")),
+            str(number),
             mid,
             fontsize=7,
             color=LOADED if loaded else EMPTY,
@@ -600,11 +600,91 @@ def ring_layout(
     return pos, ring, radius
 
 
-def petri_svg(petri: Mapping[str, Any], marking: Mapping[str, int] | None = None) -> str:
-    """The net as a ring (see :func:`ring_layout`): places as circles with their tokens
-    of μ0 — or of ``marking`` ({place id: tokens}, e.g. a dead state, drawn in red; the
-    layout stays that of μ0) — transitions as bars, arcs with their weights above 1."""
+#: Drawing sizes of the layered net, in points (1 data unit = 1 pt).
+_NET_FONT = 7.0
+_NET_R = 8.0  # place radius
+_NET_BAR = (22.0, 6.0)  # transition bar: width, height
+_NET_VGAP = 40.0  # between layers
+
+
+def _text_width(text: str, size: float = _NET_FONT) -> float:
+    """A generous estimate (pt) of the width of ``text`` in the page's sans-serif font."""
+    return 0.62 * size * len(text) + 2.0
+
+
+def layered_layout(
+    nodes: Sequence[str], arcs: Sequence[tuple[str, str]], label_width: Mapping[str, float] | None = None
+) -> tuple[dict[str, tuple[float, float]], dict[int, list[tuple[float, float]]]]:
+    """A layered (Sugiyama) layout of a directed graph by igraph (``Graph.layout_sugiyama``:
+    cycles broken by the Eades–Lin–Smyth feedback arc set, longest-path layering, dummy
+    vertices on long arcs, barycentre crossing reduction; Sugiyama, Tagawa & Toda 1981).
+
+    Returns the position of every node (pt, y downwards by layer) and, per arc index, the
+    control points of its route through the layers it spans. igraph fixes the layers and
+    the order within each layer; the x positions are then packed in that order with each
+    node's label to its right — a node takes its circle plus its label (``label_width``
+    pt, default estimated from the text), a route's control point a few points — each
+    item at igraph's x where that leaves room, else pushed right. So labels of one layer
+    cannot overlap, and layers are :data:`_NET_VGAP` apart, more than a line of text."""
+    import igraph
+
+    index = {v: k for k, v in enumerate(nodes)}
+    kept = [k for k, (a, b) in enumerate(arcs) if a in index and b in index]
+    g = igraph.Graph(
+        n=len(nodes), edges=[(index[arcs[k][0]], index[arcs[k][1]]) for k in kept], directed=True
+    )
+    layout = g.layout_sugiyama(hgap=1, vgap=1, maxiter=200)
+    routing = getattr(layout, "edge_routing", None) or []
+    widths = label_width or {}
+    # Items per layer: ("node", id) or ("route", arc index, control point index), with igraph's x.
+    layers: dict[int, list[tuple[float, tuple[Any, ...]]]] = {}
+    for v, k in index.items():
+        layers.setdefault(round(float(layout[k][1])), []).append((float(layout[k][0]), ("node", v)))
+    for e, k in enumerate(kept):
+        for j, (x, y) in enumerate(routing[e] if e < len(routing) else []):
+            layers.setdefault(round(float(y)), []).append((float(x), ("route", k, j)))
+    pos: dict[str, tuple[float, float]] = {}
+    cps: dict[int, dict[int, tuple[float, float]]] = {}
+    unit = 24.0  # pt per unit of igraph's x: where room allows, its alignment of long arcs is kept
+    for layer, items in layers.items():
+        items.sort(key=lambda it: it[0])
+        cursor = -math.inf
+        y = layer * _NET_VGAP
+        for gx, item in items:
+            left = right = 4.0
+            if item[0] == "node":
+                left = _NET_BAR[0] / 2
+                right = left + 3.0 + widths.get(item[1], _text_width(item[1]))
+            x = max(gx * unit, cursor + left)
+            cursor = x + right + 8.0
+            if item[0] == "node":
+                pos[item[1]] = (x, y)
+            else:
+                cps.setdefault(item[1], {})[item[2]] = (x, y)
+    routes = {k: [c[j] for j in sorted(c)] for k, c in cps.items()}
+    return pos, routes
+
+
+def _trim(p: tuple[float, float], q: tuple[float, float], d: float) -> tuple[float, float]:
+    """The point at distance d from p toward q."""
+    L = math.hypot(q[0] - p[0], q[1] - p[1])
+    if L < 1e-9:
+        return p
+    t = min(d / L, 0.45)
+    return (p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t)
+
+
+def petri_svg(
+    petri: Mapping[str, Any], marking: Mapping[str, int] | None = None, gid_prefix: str = "petri-label-"
+) -> str:
+    """The net in layers (:func:`layered_layout`, igraph's Sugiyama layout): places as
+    circles with their tokens of μ0 — or of ``marking`` ({place id: tokens}, e.g. a dead
+    state, drawn in red; the layout stays that of μ0) — transitions as bars, arcs routed
+    through the layers with their weights above 1; the arcs of the robot's cycle (the
+    first marked place's module, see :func:`ring_layout`) drawn darker. Every label's
+    SVG group has the id ``gid_prefix`` + node id."""
     from matplotlib.patches import Circle, FancyArrowPatch, Rectangle
+    from matplotlib.path import Path
 
     places = [p for p in petri.get("places") or [] if "id" in p]
     transitions = [t for t in petri.get("transitions") or [] if "id" in t]
@@ -613,87 +693,85 @@ def petri_svg(petri: Mapping[str, Any], marking: Mapping[str, int] | None = None
     nodes = pid + tid
     arcs = [(str(a.get("source")), str(a.get("target")), a) for a in petri.get("arcs") or []]
     roots = [str(p["id"]) for p in places if (p.get("tokens") or 0) > 0]
-    # In a generated cell net the places carry their module ("robot", "G1", "TO1" …): the
-    # ring is the cycle of the first marked place's module.
     module = next((p.get("module") for p in places if (p.get("tokens") or 0) > 0 and p.get("module")), None)
     prefer = [str(p["id"]) for p in places if module and p.get("module") == module] + (tid if module else [])
-    xy, ring, radius = ring_layout(nodes, [(a, b) for a, b, _ in arcs], roots, prefer=prefer)
+    _, ring, _ = (
+        ring_layout(nodes, [(a, b) for a, b, _ in arcs], roots, prefer=prefer) if roots else ({}, [], 0)
+    )
     on_ring = {(ring[k], ring[(k + 1) % len(ring)]) for k in range(len(ring))} if ring else set()
+    xy, routes = layered_layout(nodes, [(a, b) for a, b, _ in arcs])
 
-    xs = [p[0] for p in xy.values()] or [0.0]
-    ys = [p[1] for p in xy.values()] or [0.0]
-    xlim = (min(xs) - 1.9, max(xs) + 1.9)
-    ylim = (min(ys) - 0.9, max(ys) + 0.9)
-    # The axes fill the figure at a fixed scale, so arrows can be trimmed at the node
-    # outlines exactly (FancyArrowPatch shrinks in points).
-    inch = min(0.62, 12.0 / (xlim[1] - xlim[0]), 14.0 / (ylim[1] - ylim[0]))
-    pt_per_unit = inch * 72.0
-    fig = _figure((xlim[1] - xlim[0]) * inch, (ylim[1] - ylim[0]) * inch)
+    every = list(xy.values()) + [c for r in routes.values() for c in r]
+    xs = [p[0] for p in every] or [0.0]
+    ys = [p[1] for p in every] or [0.0]
+    wmax = max([_text_width(v) for v in nodes] + [20.0])
+    xlim = (min(xs) - 3 * _NET_R, max(xs) + wmax + 3 * _NET_R)
+    ylim = (max(ys) + 3 * _NET_R, min(ys) - 3 * _NET_R)  # layers downwards
+    fig = _figure((xlim[1] - xlim[0]) / 72.0, (ylim[0] - ylim[1]) / 72.0)
     ax = fig.add_axes((0.0, 0.0, 1.0, 1.0))
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
-    r = 0.28
     is_place = set(pid)
 
     def label(v: str, colour: str) -> None:
         x, y = xy[v]
-        d = math.hypot(x, y)
-        inside = d < radius - 0.3
-        if d < 1e-9 or inside:
-            ax.text(x, y + 0.36, v, ha="center", va="bottom", fontsize=7, color=colour, zorder=5)
-            return
-        ux, uy = x / d, y / d
-        ha = "left" if ux > 0.3 else ("right" if ux < -0.3 else "center")
-        va = "bottom" if uy > 0.3 else ("top" if uy < -0.3 else "center")
-        ax.text(x + ux * 0.36, y + uy * 0.36, v, ha=ha, va=va, fontsize=7, color=colour, zorder=5)
+        dx = _NET_R + 2.0 if v in is_place else _NET_BAR[0] / 2 + 2.0
+        ax.text(
+            x + dx,
+            y - 4.0,
+            v,
+            ha="left",
+            va="bottom",
+            fontsize=_NET_FONT,
+            color=colour,
+            zorder=5,
+            gid=f"{gid_prefix}{v}",
+        )
 
     for p in places:
         v = str(p["id"])
         x, y = xy[v]
         tok = int((marking.get(v) if marking is not None else p.get("tokens")) or 0)
         ink = LIMIT if marking is not None and tok else "#212529"
-        ax.add_patch(Circle((x, y), r, fill=True, fc="white", ec=ink, lw=1.3, zorder=3))
+        ax.add_patch(Circle((x, y), _NET_R, fill=True, fc="white", ec=ink, lw=1.2, zorder=3))
         if 1 <= tok <= 3:
             for k in range(tok):
-                dx = (k - (tok - 1) / 2.0) * 0.13
-                ax.add_patch(Circle((x + dx, y), 0.05, color=ink, zorder=4))
+                dx = (k - (tok - 1) / 2.0) * 4.0
+                ax.add_patch(Circle((x + dx, y), 1.7, color=ink, zorder=4))
         elif tok > 3:
-            ax.text(x, y, str(tok), ha="center", va="center", fontsize=9, color=ink, zorder=4)
+            ax.text(x, y, str(tok), ha="center", va="center", fontsize=7, color=ink, zorder=4)
         label(v, "#212529")
     for t in transitions:
         v = str(t["id"])
         x, y = xy[v]
-        # The bar lies across the direction of the ring at its place.
-        ang = math.degrees(math.atan2(y, x)) if math.hypot(x, y) > 1e-9 else 0.0
-        bar = Rectangle((x - 0.3, y - 0.07), 0.6, 0.14, color="#343a40", zorder=3)
-        from matplotlib.transforms import Affine2D
-
-        bar.set_transform(Affine2D().rotate_deg_around(x, y, ang) + ax.transData)
-        ax.add_patch(bar)
+        w, h = _NET_BAR
+        ax.add_patch(Rectangle((x - w / 2, y - h / 2), w, h, color="#343a40", zorder=3))
         label(v, "#343a40")
-    for a, b, arc in arcs:
+    for k, (a, b, arc) in enumerate(arcs):
         if a not in xy or b not in xy:
             continue
-        (x0, y0), (x1, y1) = xy[a], xy[b]
+        pts = [xy[a], *routes.get(k, []), xy[b]]
+        ra = _NET_R if a in is_place else _NET_BAR[1] / 2 + 1.0
+        rb = _NET_R if b in is_place else _NET_BAR[1] / 2 + 1.0
+        pts[0] = _trim(pts[0], pts[1], ra)
+        pts[-1] = _trim(pts[-1], pts[-2], rb)
         kind = str(arc.get("kind") or "normal")
         style = "-|>" if kind == "normal" else ("-[" if kind == "read" else "-o")
         main = (a, b) in on_ring
-        patch = FancyArrowPatch(
-            (x0, y0),
-            (x1, y1),
-            arrowstyle=style,
-            mutation_scale=9,
-            lw=1.1 if main else 0.7,
-            color="#212529" if main else "#868e96",
-            connectionstyle="arc3,rad=0.0" if main else "arc3,rad=0.12",
-            shrinkA=(r if a in is_place else 0.12) * pt_per_unit,
-            shrinkB=(r if b in is_place else 0.12) * pt_per_unit,
-            zorder=2,
+        ax.add_patch(
+            FancyArrowPatch(
+                path=Path(pts),
+                arrowstyle=style,
+                mutation_scale=8,
+                lw=1.1 if main else 0.7,
+                color="#212529" if main else "#868e96",
+                zorder=2,
+            )
         )
-        ax.add_patch(patch)
         w = int(arc.get("weight") or 1)
         if w != 1:
-            ax.text((x0 + x1) / 2, (y0 + y1) / 2 + 0.08, str(w), fontsize=8, color="#c92a2a", ha="center")
+            (x0, y0), (x1, y1) = pts[0], pts[1]
+            ax.text((x0 + x1) / 2 + 3, (y0 + y1) / 2, str(w), fontsize=7, color="#c92a2a", ha="left")
     ax.set_aspect("equal")
     ax.axis("off")
     return to_svg(fig, tight=False)
@@ -719,7 +797,7 @@ def gantt_svg(gantt: Sequence[Mapping[str, Any]], cycle_time: float | None) -> s
     t_end = t_start
     t_span = max(ends, default=t_start) - t_start
     used: list[str] = []
-    for g in gantt:
+    for number, g in enumerate(gantt):
         try:
             s, e = float(g["start"]), float(g["end"])
         except (KeyError, TypeError, ValueError):
@@ -727,7 +805,7 @@ def gantt_svg(gantt: Sequence[Mapping[str, Any]], cycle_time: float | None) -> s
         kind = str(g.get("kind", "idle"))
         y = rows.index(str(g.get("resource", "?")))
         colour = KIND_COLOURS.get(kind, "#adb5bd")
-        ax.barh(
+        bars = ax.barh(
             y,
             e - s,
             left=s,
@@ -737,6 +815,7 @@ def gantt_svg(gantt: Sequence[Mapping[str, Any]], cycle_time: float | None) -> s
             lw=0.5,
             label=None if kind in used else KIND_LABELS.get(kind, kind),
         )
+        bars.patches[0].set_gid(gantt_bar_id(number))  # the 3D view links its bars by id
         if kind not in used:
             used.append(kind)
         t_end = max(t_end, e)
@@ -773,4 +852,166 @@ def gantt_svg(gantt: Sequence[Mapping[str, Any]], cycle_time: float | None) -> s
             frameon=False,
         )
     ax.set_title("Straightened-trajectory diagram", fontsize=10)
+    return to_svg(fig)
+
+
+def gantt_bar_id(k: int) -> str:
+    """The SVG id of the Gantt chart's k-th segment (its position in ``timing.gantt``)."""
+    return f"gantt-bar-{k}"
+
+
+def plan_reach(robot: Mapping[str, Any]) -> float | None:
+    """The radius (mm) of a robot's reach circle in the plan view: its horizontal reach
+    with the tool (``horizontal_reach``, sampled FK: robocell.view.chain) when the result
+    has it, else the 3D ``reach``."""
+    for key in ("horizontal_reach", "reach"):
+        if robot.get(key) is not None:
+            return float(robot[key]) * 1000.0
+    return None
+
+
+# ---------------------------------------------------------------------------- elevation
+
+
+def elevation_svg(layout: Mapping[str, Any], moves: Sequence[Mapping[str, Any]]) -> str:
+    """Side view (elevation) of the cell: X against Z of the cell frame in mm, seen from
+    −Y — the line Z = 0, obstacle boxes (their X and Z extents), equipment frame origins with
+    their ids, part (●) and approach (◇) points at their heights, each robot base and its
+    pedestal, and every move's tool path (orange with a part, blue empty) numbered 1 … n
+    as in the plan view."""
+    from matplotlib.patches import Rectangle
+
+    fig = _figure(7.5, 7.0)
+    ax = fig.add_subplot(1, 1, 1)
+    pts: list[np.ndarray] = []
+    for k, ob in enumerate(layout.get("obstacles") or []):
+        ring = _arr(ob.get("footprint"), 2)
+        z = _arr(ob.get("z"))
+        if ring is None or ring.shape != (4, 2) or z is None or z.size != 2:
+            continue
+        x0, x1 = ring[:, 0].min() * 1000.0, ring[:, 0].max() * 1000.0
+        z0, z1 = z[0] * 1000.0, z[1] * 1000.0
+        ax.add_patch(
+            Rectangle(
+                (x0, z0),
+                x1 - x0,
+                z1 - z0,
+                fc="#ced4da",
+                ec="#868e96",
+                hatch="//",
+                lw=0.8,
+                zorder=2,
+                label="obstacle" if k == 0 else None,
+            )
+        )
+        ax.annotate(
+            str(ob.get("name", "")),
+            ((x0 + x1) / 2, z1),
+            fontsize=7,
+            ha="center",
+            va="bottom",
+            color="#495057",
+        )
+        pts += [np.array([x0, z0]), np.array([x1, z1])]
+    first_point = first_approach = True
+    for e in layout.get("equipment") or []:
+        frame = _arr(e.get("frame"), 2)
+        if frame is not None and frame.shape == (4, 4):
+            o = frame[[0, 2], 3] * 1000.0
+            ax.plot([o[0]], [o[1]], "+", color="0.1", ms=9, zorder=5)
+            ax.annotate(
+                str(e.get("id", "?")),
+                (o[0], o[1]),
+                fontsize=9,
+                fontweight="bold",
+                xytext=(-4, -12),
+                textcoords="offset points",
+                ha="right",
+                zorder=7,
+            )
+            pts.append(o)
+        p = _arr(e.get("point"))
+        if p is not None and p.size >= 3:
+            ax.plot(
+                [p[0] * 1000],
+                [p[2] * 1000],
+                "o",
+                color="#212529",
+                ms=6,
+                zorder=6,
+                label="part point" if first_point else None,
+            )
+            first_point = False
+            pts.append(np.array([p[0], p[2]]) * 1000)
+        a = _arr(e.get("approach"))
+        if a is not None and a.size >= 3:
+            ax.plot(
+                [a[0] * 1000],
+                [a[2] * 1000],
+                "D",
+                mfc="white",
+                mec="#495057",
+                ms=6,
+                zorder=6,
+                label="approach point" if first_approach else None,
+            )
+            first_approach = False
+            pts.append(np.array([a[0], a[2]]) * 1000)
+    for k, rb in enumerate(layout.get("robots") or [layout.get("robot") or {}]):
+        base = _arr(rb.get("base"), 2)
+        if base is None or base.shape != (4, 4):
+            continue
+        bx, bz = base[0, 3] * 1000.0, base[2, 3] * 1000.0
+        ax.plot([bx], [bz], "s", color="0.15", ms=10, zorder=5, label="robot base" if k == 0 else None)
+        chain = rb.get("chain") or {}
+        pre = _arr((chain.get("pre") or [None])[0], 2)
+        if pre is not None and pre.shape == (4, 4):
+            top = (base @ pre)[[0, 2], 3] * 1000.0
+            ax.plot([bx, top[0]], [bz, top[1]], color="0.15", lw=4, solid_capstyle="butt", zorder=4)
+            pts.append(top)
+        name = f"{rb['id']} {rb.get('name') or ''}" if rb.get("id") else str(rb.get("name") or "robot")
+        ax.annotate(
+            name, (bx, bz), fontsize=9, fontweight="bold", xytext=(6, -12), textcoords="offset points"
+        )
+        pts.append(np.array([bx, bz]))
+    seen: set[bool] = set()
+    for number, m in enumerate(moves, start=1):
+        xyz = _arr((m.get("samples") or {}).get("tool_xyz"), 2)
+        if xyz is None or xyz.shape[1] < 3:
+            continue
+        loaded = bool(m.get("loaded"))
+        xz = xyz[_thin(len(xyz))][:, [0, 2]] * 1000.0
+        ax.plot(
+            xz[:, 0],
+            xz[:, 1],
+            color=LOADED if loaded else EMPTY,
+            lw=1.6,
+            alpha=0.85,
+            zorder=4,
+            label=None if loaded in seen else ("move with a part" if loaded else "move empty"),
+        )
+        seen.add(loaded)
+        mid = xz[len(xz) // 2]
+        ax.annotate(
+            str(number),
+            mid,
+            fontsize=7,
+            color=LOADED if loaded else EMPTY,
+            xytext=(3, 3),
+            textcoords="offset points",
+        )
+        pts += [xz.min(axis=0), xz.max(axis=0)]
+    if pts:
+        allp = np.vstack(pts)
+        lo, hi = allp.min(axis=0), allp.max(axis=0)
+        pad = 0.08 * max(float((hi - lo).max()), 1.0) + 60.0
+        ax.set_xlim(lo[0] - pad, hi[0] + pad)
+        ax.set_ylim(min(lo[1], 0.0) - pad, hi[1] + pad)
+    ax.axhline(0.0, color="#495057", lw=1.2, zorder=1, label="Z = 0")
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("X of the cell frame [mm]")
+    ax.set_ylabel("Z (height) [mm]")
+    ax.grid(True, alpha=0.25)
+    ax.legend(loc="upper left", fontsize=8, framealpha=0.85)
+    ax.set_title("Side view (elevation, seen from −Y)", fontsize=10)
     return to_svg(fig)

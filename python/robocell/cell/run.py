@@ -25,8 +25,10 @@ from robocell.cell.collision import Box, cell_boxes
 from robocell.cell.description import LoadedCell, load_cell
 from robocell.cell.geometry import frame_pose, length_scale
 from robocell.cell.planner import CellPlan, PlannedMove, plan_cycle, posture, robot_reach, step_durations
+from robocell.cell.rejection import rejection_reason
 from robocell.cell.scenes import SCENES, ServiceCycle, service_cycle, with_durations
 from robocell.errors import RobocellError
+from robocell.view.chain import view_robot
 
 Progress = Callable[[str], None]
 
@@ -97,6 +99,12 @@ class CellResult:
         from robocell.cell.summary import summary_lines
 
         return "\n".join(summary_lines(self.to_dict()))
+
+    def _repr_html_(self) -> str:
+        """Jupyter: the cell's 3D view with its cycle played back (docs/view.md)."""
+        from robocell.view import ViewDisplay, cell_scene
+
+        return ViewDisplay(cell_scene(self.to_dict()))._repr_html_()
 
 
 def applicable_scenes(lc: LoadedCell) -> list[str]:
@@ -384,7 +392,9 @@ def result_dict(r: CellResult) -> dict[str, Any]:
         },
         "classification": r.classification.to_dict() if r.classification else None,
         "layout": layout,
-        "moves": [{**_move(pm, plan, _equipment_frames(lc)), "robot": pm.robot} for pm in plan.moves],
+        "moves": [
+            {**_move(pm, plan, _equipment_frames(lc), c.criterion), "robot": pm.robot} for pm in plan.moves
+        ],
         "joint_names": robot.joint_names,
         "prismatic": robot.prismatic,
         "operations": [
@@ -484,9 +494,20 @@ def _layout(r: CellResult) -> dict[str, Any]:
         )
     return {
         "equipment": eqs,
-        "robot": {"name": plan.robot.name, "base": _list(plan.robot.base), "reach": robot_reach(plan.robot)},
+        "robot": {
+            "name": plan.robot.name,
+            "base": _list(plan.robot.base),
+            "reach": robot_reach(plan.robot),
+            **view_robot(plan.robot, urdf=_urdf_file(lc)),
+        },
         "obstacles": [_footprint(b) for b in cell_boxes(lc).boxes if b.name != "the floor"],
     }
+
+
+def _urdf_file(lc: LoadedCell) -> Path | None:
+    """The URDF the cell's robot was loaded from (its visuals are drawn in the 3D view), or None."""
+    candidate = lc.base_dir / lc.cell.the_robot.model
+    return candidate if candidate.suffix.lower() == ".urdf" and candidate.is_file() else None
 
 
 def _footprint(b: Box) -> dict[str, Any]:
@@ -512,7 +533,7 @@ def _in_frame(frame: Any, xyz: Any) -> list[float]:
     return _list(frame[:3, :3].T @ (np.asarray(xyz) - frame[:3, 3]))
 
 
-def _move(pm: Any, plan: CellPlan, frames: dict[str, Any]) -> dict[str, Any]:
+def _move(pm: Any, plan: CellPlan, frames: dict[str, Any], criterion: str = "duration") -> dict[str, Any]:
     v = pm.chosen
     samples = {}
     if v is not None:
@@ -566,6 +587,7 @@ def _move(pm: Any, plan: CellPlan, frames: dict[str, Any]) -> dict[str, Any]:
                 "label": x.label,
                 **{k: (None if not np.isfinite(val) else val) for k, val in x.metrics.items()},
                 "chosen": x is v,
+                "rejected": rejection_reason(x, v, criterion, plan.robot, plan.vmax, plan.amax),
             }
             for x in pm.variants
         ],
