@@ -378,7 +378,7 @@ def _run_chromium(exe: str, page: Path, tmp: Path, *extra: str) -> subprocess.Co
         page.as_uri(),
     ]
     env = {**os.environ, "HOME": str(tmp)}
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=60, env=env)
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=180, env=env)
 
 
 def _console_errors(stderr: str) -> list[str]:

@@ -81,7 +81,7 @@ def test_horizontal_reach_of_the_demo_arm(demo, demo_dict):
 
 def test_cell_scene_of_the_demo(demo_dict):
     s = cell_scene(demo_dict)
-    assert [rb["id"] for rb in s["robots"]] == [""]
+    assert [rb["id"] for rb in s["robots"]] == ["R1"]
     assert len(s["robots"][0]["links"]) == 6 + 2  # frames 0 … 6 and the tool
     texts = [lb["text"] for lb in s["labels"]]
     for eq in ("H1", "TO1", "TO2", "H2"):
@@ -91,9 +91,11 @@ def test_cell_scene_of_the_demo(demo_dict):
     assert numbers == [str(k) for k in range(1, 7)]  # moves 1 … n as the summary counts them
     # Every robot-row moving segment of the Gantt chart plays its move's samples.
     gantt = [
-        g for g in demo_dict["timing"]["gantt"] if g["resource"] == "robot" and g["kind"].startswith("moving")
+        g
+        for g in demo_dict["timing"]["gantt"]
+        if g["resource"] == "robot R1" and g["kind"].startswith("moving")
     ]
-    segs = s["tracks"]["robot"]
+    segs = s["tracks"]["R1"]
     assert len(segs) == len(gantt) == 12  # two cycles shown
     for seg, g in zip(segs, gantt, strict=True):
         assert seg["start"] == g["start"] and seg["end"] == pytest.approx(g["start"] + seg["t"][-1])
@@ -103,17 +105,17 @@ def test_cell_scene_of_the_demo(demo_dict):
 
 def test_pose_at_follows_the_samples_and_holds_between_moves(demo_dict):
     s = cell_scene(demo_dict)
-    seg = s["tracks"]["robot"][1]
+    seg = s["tracks"]["R1"][1]
     Q, tt = np.asarray(seg["q"]), np.asarray(seg["t"])
     # (start + t) − start is t within one rounding
-    np.testing.assert_allclose(pose_at(s, "robot", seg["start"] + tt[7]), Q[7], atol=1e-12)
+    np.testing.assert_allclose(pose_at(s, "R1", seg["start"] + tt[7]), Q[7], atol=1e-12)
     mid = seg["start"] + 0.5 * (tt[7] + tt[8])
-    np.testing.assert_allclose(pose_at(s, "robot", mid), 0.5 * (Q[7] + Q[8]), atol=1e-12)
+    np.testing.assert_allclose(pose_at(s, "R1", mid), 0.5 * (Q[7] + Q[8]), atol=1e-12)
     # Between this move's end and the next one's start the robot holds the end pose.
-    nxt = s["tracks"]["robot"][2]
-    np.testing.assert_array_equal(pose_at(s, "robot", 0.5 * (seg["end"] + nxt["start"])), Q[-1])
+    nxt = s["tracks"]["R1"][2]
+    np.testing.assert_array_equal(pose_at(s, "R1", 0.5 * (seg["end"] + nxt["start"])), Q[-1])
     # Before the first move: its start.
-    np.testing.assert_array_equal(pose_at(s, "robot", 0.0), np.asarray(s["tracks"]["robot"][0]["q"][0]))
+    np.testing.assert_array_equal(pose_at(s, "R1", 0.0), np.asarray(s["tracks"]["R1"][0]["q"][0]))
 
 
 def test_several_robots_move_at_once(two):
@@ -306,20 +308,20 @@ def _run_chromium_uri(exe: str, uri: str, tmp: Path, *extra: str):
 
 def test_page_poses_equal_fk_of_the_planned_joint_values(chromium, tmp_path, demo, demo_page, demo_dict):
     scene = cell_scene(demo_dict)
-    seg = scene["tracks"]["robot"][3]
+    seg = scene["tracks"]["R1"][3]
     times = [
         0.0,
         seg["start"] + seg["t"][10],  # a sample of the planned motion
         seg["start"] + 0.37 * seg["t"][-1],  # between two samples
-        0.5 * (seg["end"] + scene["tracks"]["robot"][4]["start"]),  # at rest between moves
+        0.5 * (seg["end"] + scene["tracks"]["R1"][4]["start"]),  # at rest between moves
         scene["duration"] - 1.0,
     ]
     out = _page_test(chromium, demo_page, tmp_path, "test=poses:" + ",".join(repr(t) for t in times))
     robot = demo.plan.robot
     assert len(out["poses"]) == len(times)
     for item in out["poses"]:
-        q = pose_at(scene, "robot", item["t"])
-        got = np.asarray(item["poses"]["robot"])
+        q = pose_at(scene, "R1", item["t"])
+        got = np.asarray(item["poses"]["R1"])
         assert got.shape == (robot.n + 2, 4, 4)
         np.testing.assert_allclose(got[:-1], robot.fkine_all(q), atol=1e-9, rtol=0)
         np.testing.assert_allclose(got[-1], robot.fkine(q), atol=1e-9, rtol=0)
@@ -327,7 +329,7 @@ def test_page_poses_equal_fk_of_the_planned_joint_values(chromium, tmp_path, dem
     k = next(i for i, m in enumerate(demo_dict["moves"]) if m["index"] == 7)
     sample_q = np.asarray(demo_dict["moves"][k]["samples"]["q"][10])
     np.testing.assert_allclose(
-        np.asarray(out["poses"][1]["poses"]["robot"][-1]), robot.fkine(sample_q), atol=1e-9
+        np.asarray(out["poses"][1]["poses"]["R1"][-1]), robot.fkine(sample_q), atol=1e-9
     )
 
 
@@ -349,13 +351,13 @@ def _shot(chromium: str, page: Path, tmp: Path, t: float, name: str) -> np.ndarr
     return matplotlib.image.imread(png)[..., :3]
 
 
-WINDOW = "--window-size=1280,1500"
+WINDOW = "--window-size=1280,2000"
 
 
 def test_canvas_not_blank_and_moves_where_the_robot_is(chromium, tmp_path, demo_page, demo_dict):
     scene = cell_scene(demo_dict)
-    t1 = scene["tracks"]["robot"][0]["start"] + 1.0
-    t2 = scene["tracks"]["robot"][3]["start"] + 3.0
+    t1 = scene["tracks"]["R1"][0]["start"] + 1.0
+    t2 = scene["tracks"]["R1"][3]["start"] + 3.0
     a = _shot(chromium, demo_page, tmp_path, t1, "a")
     b = _shot(chromium, demo_page, tmp_path, t2, "b")
     info = _page_test(chromium, demo_page, tmp_path, f"test=screen;screenat:{t1},{t2}", WINDOW)
@@ -387,7 +389,9 @@ def test_canvas_not_blank_and_moves_where_the_robot_is(chromium, tmp_path, demo_
 def test_gantt_click_moves_the_scene(chromium, tmp_path, demo_page, demo_dict):
     gantt = demo_dict["timing"]["gantt"]
     k = next(
-        i for i, g in enumerate(gantt) if g["resource"] == "robot" and g["kind"] == "moving_loaded" and i > 4
+        i
+        for i, g in enumerate(gantt)
+        if g["resource"] == "robot R1" and g["kind"] == "moving_loaded" and i > 4
     )
     out = _page_test(chromium, demo_page, tmp_path, f"t=1.0&test=click:gantt-bar-{k}")
     assert out["click"]["found"]

@@ -689,6 +689,8 @@ def linked_result_dict(r: LinkedResult) -> dict[str, Any]:
         "branches": [
             {**b, "robot": st.robot_id} for st, d in zip(r.stations, per, strict=True) for b in d["branches"]
         ],
+        # the service order is searched per one-robot cell (each station's own in stations)
+        "service_order": None,
         "fitness": {
             "ok": all(f["ok"] for f in fit),
             "messages": [
