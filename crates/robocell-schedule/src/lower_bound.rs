@@ -85,10 +85,12 @@ fn machine_with_storage(inst: &Instance, d: &[Vec<f64>], i: usize) -> f64 {
     let dests = std::iter::once(i + 1).chain(stores.iter().copied());
     let mut best = f64::INFINITY;
     for dst in dests {
-        let leave = inst.loaded(i, dst) + inst.place(dst);
+        // Shortest routes, not direct moves: the robot may stop at a storage position
+        // on the way (with travel that breaks the triangle inequality, that can pay).
+        let leave = d[i][dst] + inst.place(dst);
         let srcs = std::iter::once(i - 1).chain(stores.iter().copied());
         for src in srcs {
-            let back = d[dst][src] + inst.pick(src) + inst.loaded(src, i);
+            let back = d[dst][src] + inst.pick(src) + d[src][i];
             best = best.min(leave + back);
         }
     }

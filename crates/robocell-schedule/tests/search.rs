@@ -297,3 +297,23 @@ fn two_unit_cycles_not_reported_when_not_better() {
         assert!(close(out.ranked[0].cycle_time, brute_force(&c)[0]));
     }
 }
+
+/// The cell bound (two grippers, storage) never exceeds a cycle the cell can run: every
+/// textbook scene and every one-gripper order of random cells.
+#[test]
+fn cell_bound_below_every_cycle() {
+    for seed in 0..30u64 {
+        let m = 1 + seed as usize % 4;
+        let c = random_cell(700 + seed, m, 2, 1);
+        let bound = lower_bound::cell(&c, 1);
+        for (name, ops) in textbook::scenes(m, 2, 1) {
+            let e = evaluate(&c, &ops);
+            assert!(e.feasible(), "{name}: {:?}", e.infeasible);
+            assert!(bound <= e.cycle_time() + 1e-9, "seed {seed} {name}");
+        }
+        for_each_order(m, |o| {
+            assert!(bound <= evaluate(&c, &ops_from_order(o)).period + 1e-9);
+        });
+        assert!(lower_bound::cell(&c, 2) <= bound + 1e-12);
+    }
+}
