@@ -75,8 +75,20 @@ fn orders_and_operations_checked() {
 fn options_checked() {
     let c = additive(&[1.0, 2.0], 1.0, 0.1, 0).unwrap();
     for (o, name) in [
-        (Options { units: 3, ..Options::default() }, "k"),
-        (Options { top: 0, ..Options::default() }, "top"),
+        (
+            Options {
+                units: 3,
+                ..Options::default()
+            },
+            "k",
+        ),
+        (
+            Options {
+                top: 0,
+                ..Options::default()
+            },
+            "top",
+        ),
     ] {
         match optimal_cycle(&c, &o) {
             Err(ScheduleError::Input { argument, .. }) => assert_eq!(argument, name),
