@@ -22,6 +22,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError, model_validator
 
 from robocell import _native
+from robocell.design.space import Design
 from robocell.errors import ModelError
 
 Direction = Literal["+X", "-X", "+Y", "-Y", "+Z", "-Z"]
@@ -267,6 +268,9 @@ class Cell(_Strict):
     criterion: Criterion = "duration"
     #: Number of cycles shown in the timing diagram.
     cycles_shown: int = Field(2, ge=1, le=10)
+    #: What the layout design search may vary (robocell.design, docs/design.md); planning
+    #: the cell itself ignores it.
+    design: Design | None = None
     # What a take from ``input`` grips: "blank" for an input store; for the station of a
     # robot fed through a transfer position, the last machine before it (the part from
     # TO1). Set by robocell.cell.stations when it splits a several-robot cell.

@@ -1,0 +1,108 @@
+"""One candidate evaluated by the real pipeline — the function each worker runs.
+
+:class:`Context` is what every task shares (the validated cell as JSON, its file name,
+field positions and directory); it pickles, so it travels to Dask workers and process
+pools, and each worker rebuilds the :class:`LoadedCell` once per context (cached by the
+context's digest). :func:`evaluate` screens the candidate with the cheap tests
+(robocell.design.bounds), then plans, verifies and times it with
+:func:`robocell.cell.plan_cell` and measures the objective (robocell.design.objective).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from robocell.cell.description import Cell, LoadedCell
+from robocell.design.bounds import ArmBounds, arm_bounds, screen
+from robocell.design.candidate import candidate_cell, candidate_loaded
+from robocell.design.objective import Evaluation, footprint_area, plan_metrics
+from robocell.design.space import candidate_key
+from robocell.errors import RobocellError
+
+
+@dataclass(frozen=True)
+class Context:
+    """What every evaluation of one search shares (picklable)."""
+
+    cell_json: str
+    file: str
+    marks: dict[str, tuple[int, int]]
+    base_dir: str
+
+    @property
+    def digest(self) -> str:
+        return hashlib.sha256(self.cell_json.encode()).hexdigest()[:16]
+
+    @staticmethod
+    def of(lc: LoadedCell) -> Context:
+        return Context(lc.cell.model_dump_json(), lc.file, dict(lc.marks), str(lc.base_dir))
+
+
+_LOADED: dict[str, LoadedCell] = {}
+_ARMS: dict[tuple[str, str], ArmBounds] = {}
+
+
+def context_cell(ctx: Context) -> LoadedCell:
+    """The context's cell on this worker (validated once per worker)."""
+    d = ctx.digest
+    if d not in _LOADED:
+        _LOADED[d] = LoadedCell(Cell.model_validate_json(ctx.cell_json), ctx.file, ctx.marks, Path(ctx.base_dir))
+    return _LOADED[d]
+
+
+def evaluate(ctx: Context, values: dict[str, Any], stage: str, best: float | None) -> dict[str, Any]:
+    """Evaluate one candidate (``values`` in file units) at ``stage`` (``fast``: the first
+    pass, ``full``: as the file says); ``best``: the best cycle time found before this
+    candidate's batch (s) — a candidate whose lower bound is not below it is pruned.
+    Returns :meth:`Evaluation.to_dict` (plain data, cheap to send back)."""
+    t0 = time.perf_counter()
+    lc0 = context_cell(ctx)
+    design = lc0.cell.design
+    assert design is not None
+    key = candidate_key(values)
+    fast = stage == "fast" and design.search.fast_first
+    try:
+        cell = candidate_cell(lc0.cell, design, values, fast=fast)
+        lc = candidate_loaded(lc0, cell)
+        arm_key = (ctx.digest, cell.the_robot.model)
+        if arm_key not in _ARMS:
+            _ARMS[arm_key] = arm_bounds(lc)
+        sides = {e.id: e.operator_side for e in design.equipment if e.operator_side is not None}
+        scr = screen(lc, _ARMS[arm_key], sides, cell.scene)
+    except (RobocellError, ValueError) as err:
+        return Evaluation(key, values, "failed", reasons=[str(err)], stage=stage,
+                          seconds=time.perf_counter() - t0).to_dict()
+    if not scr.feasible:
+        ev = Evaluation(key, values, "infeasible", reasons=scr.reasons, stage=stage, violation=scr.violation)
+    elif best is not None and stage == "fast" and scr.cycle_lower_bound >= best:
+        ev = Evaluation(
+            key, values, "pruned", reasons=[f"cycle time ≥ {scr.cycle_lower_bound:.2f} s ≥ the best {best:.2f} s"],
+            lower_bound=scr.cycle_lower_bound, stage=stage,
+        )
+    else:
+        ev = _plan(lc, key, values, stage, scr.cycle_lower_bound)
+    ev.seconds = time.perf_counter() - t0
+    return ev.to_dict()
+
+
+def _plan(lc: LoadedCell, key: str, values: dict[str, Any], stage: str, bound: float) -> Evaluation:
+    from robocell.cell import plan_cell
+
+    try:
+        r: Any = plan_cell(lc)
+    except (RobocellError, ValueError) as err:
+        return Evaluation(key, values, "failed", reasons=[str(err)], lower_bound=bound, stage=stage)
+    metrics = {**plan_metrics(r), "footprint_area": footprint_area(lc)}
+    ct = float(r.timing.cycle_time) if r.timing is not None else None
+    if r.ok:
+        return Evaluation(key, values, "ok", ct, metrics, [], bound, stage)
+    reasons = [f"{f.what} ({f.where}): {f.reason}" for f in r.plan.failures]
+    if not getattr(r.verification, "ok", False):
+        reasons += list(getattr(r.verification, "messages", []))[:3] or ["the cell logic does not verify"]
+    if r.timing is None:
+        reasons.append("the cycle could not be timed")
+    return Evaluation(key, values, "failed", ct, metrics, reasons, bound, stage)
