@@ -31,6 +31,9 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     c.add_argument("--scene", choices=["one_gripper", "one_gripper_storage", "two_grippers", "auto"])
     c.add_argument("--json", action="store_true")
     c.set_defaults(func=check)
+    from robocell.cli.design import register_cell_action
+
+    register_cell_action(cs)  # `cell design`: the layout design search (robocell.design)
 
 
 def _summary(res: CellResult | LinkedResult) -> list[str]:
