@@ -10,7 +10,6 @@ from concurrent.futures import Executor, Future
 from pathlib import Path
 
 import pytest
-
 from robocell.cell import load_cell, parse_cell
 from robocell.design import design_search
 
@@ -27,9 +26,9 @@ def _sym_text(**search: object) -> str:
 
 
 def _summary(r):  # what must not depend on where the candidates ran
-    return [(e.key, e.status, None if e.cycle_time is None else round(e.cycle_time, 9)) for e in r.evaluations] + [
-        ("best", r.best.key if r.best else None, round(r.best.cycle_time, 9) if r.best else None)
-    ]
+    return [
+        (e.key, e.status, None if e.cycle_time is None else round(e.cycle_time, 9)) for e in r.evaluations
+    ] + [("best", r.best.key if r.best else None, round(r.best.cycle_time, 9) if r.best else None)]
 
 
 @pytest.fixture(scope="module")
@@ -114,9 +113,12 @@ def test_cma_search_is_seeded():
 
 def test_two_dask_workers_give_the_in_process_result(symmetric):
     dd = pytest.importorskip("dask.distributed")
-    with dd.LocalCluster(
-        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
-    ) as cluster, dd.Client(cluster) as client:
+    with (
+        dd.LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+        ) as cluster,
+        dd.Client(cluster) as client,
+    ):
         r = design_search(SYMMETRIC, client=client)
         assert r.stats["workers"] == 2 and r.stats["runner"] == "dask"
     assert _summary(r) == _summary(symmetric)

@@ -11,14 +11,26 @@ from pathlib import Path
 
 
 def register_cell_action(cs: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
-    d = cs.add_parser("design", help="search the layouts the file's design: block allows; write the design report")
+    d = cs.add_parser(
+        "design", help="search the layouts the file's design: block allows; write the design report"
+    )
     d.add_argument("cell", help="cell file with a design: block")
-    d.add_argument("--out", required=True, metavar="DIR",
-                   help="report directory: new, empty, or a previous search of the same design (resumed)")
-    d.add_argument("--workers", type=int, metavar="N",
-                   help="Dask LocalCluster with N worker processes; 0: in this process (default: 0)")
+    d.add_argument(
+        "--out",
+        required=True,
+        metavar="DIR",
+        help="report directory: new, empty, or a previous search of the same design (resumed)",
+    )
+    d.add_argument(
+        "--workers",
+        type=int,
+        metavar="N",
+        help="Dask LocalCluster with N worker processes; 0: in this process (default: 0)",
+    )
     d.add_argument("--scheduler", metavar="ADDR", help="a running Dask scheduler, tcp://HOST:PORT")
-    d.add_argument("--budget", type=int, metavar="N", help="distinct candidates at most (default: design.search.budget)")
+    d.add_argument(
+        "--budget", type=int, metavar="N", help="distinct candidates at most (default: design.search.budget)"
+    )
     d.add_argument("--seed", type=int, help="seed of the search (default: design.search.seed)")
     d.add_argument("--method", choices=["cma", "grid"])
     d.add_argument("--wall-time", type=float, metavar="S", help="stop proposing candidates after S seconds")
@@ -32,7 +44,12 @@ def _bar(done: int, budget: int, best: float | None, elapsed: float) -> None:
     eta = elapsed / frac - elapsed if frac > 0 else float("nan")
     bar = "#" * int(30 * frac)
     b = f"{best:.2f} s" if best is not None else "—"
-    print(f"\rrobocell: [{bar:<30}] {done}/{budget} best {b} ETA {eta:.0f} s ", end="", file=sys.stderr, flush=True)
+    print(
+        f"\rrobocell: [{bar:<30}] {done}/{budget} best {b} ETA {eta:.0f} s ",
+        end="",
+        file=sys.stderr,
+        flush=True,
+    )
 
 
 def design(args: argparse.Namespace) -> int:

@@ -197,7 +197,9 @@ def _cycle_bound(
         if isinstance(s, Move):
             (ph, ay), (pk, ap) = pts[s.source], pts[s.target]
             length = (
-                float(np.linalg.norm(ay - ph)) + float(np.linalg.norm(ap - ay)) + float(np.linalg.norm(pk - ap))
+                float(np.linalg.norm(ay - ph))
+                + float(np.linalg.norm(ap - ay))
+                + float(np.linalg.norm(pk - ap))
             )
             robot += length / arm.tool_speed
         elif isinstance(s, Operation):
@@ -213,4 +215,3 @@ def _cycle_bound(
         if e.kind == "machine" and e.capacity == 1 and e.unloader is None and e.loader is None
     ]
     return max([robot, *machines])
-

@@ -28,7 +28,9 @@ def the_design(lc: LoadedCell) -> Design:
     """The cell's ``design:`` block, checked against the cell (located errors)."""
     d = getattr(lc.cell, "design", None)
     if d is None:
-        raise lc.error("", "the cell file has no `design:` block; add one to say what may vary (docs/design.md)")
+        raise lc.error(
+            "", "the cell file has no `design:` block; add one to say what may vary (docs/design.md)"
+        )
     check_design(lc, d)
     return d
 
@@ -41,7 +43,8 @@ def check_design(lc: LoadedCell, d: Design) -> None:
     robot = c.the_robot
     if d.base is not None and d.base.rotation is not None and robot.base.rpy is not None:
         raise lc.error(
-            "design.base.rotation", "the file gives `robot.base` as `rpy`; a rotation about Z needs `rotation`"
+            "design.base.rotation",
+            "the file gives `robot.base` as `rpy`; a rotation about Z needs `rotation`",
         )
     ids = {e.id: e for e in c.equipment}
     seen: set[str] = set()
@@ -52,7 +55,9 @@ def check_design(lc: LoadedCell, d: Design) -> None:
         if e.id in seen:
             raise lc.error(f"{p}.id", f"`{e.id}` is named twice in `design.equipment`")
         seen.add(e.id)
-        turns = e.orientation is not None or e.rotation is not None or (e.arc is not None and e.arc.face_center)
+        turns = (
+            e.orientation is not None or e.rotation is not None or (e.arc is not None and e.arc.face_center)
+        )
         if turns and ids[e.id].frame.rpy is not None:
             raise lc.error(
                 f"{p}.id", f"the frame of `{e.id}` is given as `rpy`; turning it about Z needs `rotation`"
@@ -60,11 +65,17 @@ def check_design(lc: LoadedCell, d: Design) -> None:
     if d.scenes is not None:
         for k, s in enumerate(d.scenes):
             if s == "two_grippers" and len(c.grippers) != 2:
-                raise lc.error(f"design.scenes[{k}]", "the two_grippers scene needs two grippers in `grippers`")
+                raise lc.error(
+                    f"design.scenes[{k}]", "the two_grippers scene needs two grippers in `grippers`"
+                )
             if s == "one_gripper_storage" and not c.storage:
-                raise lc.error(f"design.scenes[{k}]", "the one_gripper_storage scene needs `storage` positions")
+                raise lc.error(
+                    f"design.scenes[{k}]", "the one_gripper_storage scene needs `storage` positions"
+                )
     if d.search.method == "cma" and not variables(d):
-        raise lc.error("design", "nothing varies: give `base`, `equipment`, `robots` or `scenes` ranges/choices")
+        raise lc.error(
+            "design", "nothing varies: give `base`, `equipment`, `robots` or `scenes` ranges/choices"
+        )
 
 
 def _frame(f: Frame, xyz: tuple[float, float, float], rotation: float | None) -> Frame:
@@ -112,7 +123,11 @@ def candidate_cell(cell: Cell, design: Design, values: dict[str, Any], fast: boo
             rot = rot_of_robot + float(values[f"equipment.{e.id}.orientation"])
         rot = values.get(f"equipment.{e.id}.rotation", rot)
         equipment.append(e.model_copy(update={"frame": _frame(e.frame, (x, y, z), rot)}))
-    upd: dict[str, Any] = {"robot": robot.model_copy(update=robot_upd), "equipment": equipment, "design": None}
+    upd: dict[str, Any] = {
+        "robot": robot.model_copy(update=robot_upd),
+        "equipment": equipment,
+        "design": None,
+    }
     if "scene" in values:
         upd.update(scene=values["scene"], order=None)
     if fast:

@@ -50,7 +50,9 @@ def context_cell(ctx: Context) -> LoadedCell:
     """The context's cell on this worker (validated once per worker)."""
     d = ctx.digest
     if d not in _LOADED:
-        _LOADED[d] = LoadedCell(Cell.model_validate_json(ctx.cell_json), ctx.file, ctx.marks, Path(ctx.base_dir))
+        _LOADED[d] = LoadedCell(
+            Cell.model_validate_json(ctx.cell_json), ctx.file, ctx.marks, Path(ctx.base_dir)
+        )
     return _LOADED[d]
 
 
@@ -74,14 +76,19 @@ def evaluate(ctx: Context, values: dict[str, Any], stage: str, best: float | Non
         sides = {e.id: e.operator_side for e in design.equipment if e.operator_side is not None}
         scr = screen(lc, _ARMS[arm_key], sides, cell.scene)
     except (RobocellError, ValueError) as err:
-        return Evaluation(key, values, "failed", reasons=[str(err)], stage=stage,
-                          seconds=time.perf_counter() - t0).to_dict()
+        return Evaluation(
+            key, values, "failed", reasons=[str(err)], stage=stage, seconds=time.perf_counter() - t0
+        ).to_dict()
     if not scr.feasible:
         ev = Evaluation(key, values, "infeasible", reasons=scr.reasons, stage=stage, violation=scr.violation)
     elif best is not None and stage == "fast" and scr.cycle_lower_bound >= best:
         ev = Evaluation(
-            key, values, "pruned", reasons=[f"cycle time ≥ {scr.cycle_lower_bound:.2f} s ≥ the best {best:.2f} s"],
-            lower_bound=scr.cycle_lower_bound, stage=stage,
+            key,
+            values,
+            "pruned",
+            reasons=[f"cycle time ≥ {scr.cycle_lower_bound:.2f} s ≥ the best {best:.2f} s"],
+            lower_bound=scr.cycle_lower_bound,
+            stage=stage,
         )
     else:
         ev = _plan(lc, key, values, stage, scr.cycle_lower_bound)

@@ -24,7 +24,9 @@ class InProcess:
     workers = 1
     name = "in-process"
 
-    def run(self, fn: Callable[..., Any], shared: Any, tasks: Sequence[tuple[Any, ...]]) -> Iterator[tuple[int, Any]]:
+    def run(
+        self, fn: Callable[..., Any], shared: Any, tasks: Sequence[tuple[Any, ...]]
+    ) -> Iterator[tuple[int, Any]]:
         for i, t in enumerate(tasks):
             yield i, fn(shared, *t)
 
@@ -42,7 +44,9 @@ class FuturesRunner:
         self.executor = executor
         self.workers = workers or int(getattr(executor, "_max_workers", 1) or 1)
 
-    def run(self, fn: Callable[..., Any], shared: Any, tasks: Sequence[tuple[Any, ...]]) -> Iterator[tuple[int, Any]]:
+    def run(
+        self, fn: Callable[..., Any], shared: Any, tasks: Sequence[tuple[Any, ...]]
+    ) -> Iterator[tuple[int, Any]]:
         futs = {self.executor.submit(fn, shared, *t): i for i, t in enumerate(tasks)}
         for f in as_completed(futs):
             yield futs[f], f.result()
@@ -69,7 +73,9 @@ class DaskRunner:
     def workers(self) -> int:
         return max(1, len(self.client.scheduler_info(n_workers=-1).get("workers", {})))
 
-    def run(self, fn: Callable[..., Any], shared: Any, tasks: Sequence[tuple[Any, ...]]) -> Iterator[tuple[int, Any]]:
+    def run(
+        self, fn: Callable[..., Any], shared: Any, tasks: Sequence[tuple[Any, ...]]
+    ) -> Iterator[tuple[int, Any]]:
         from dask.distributed import as_completed as dask_completed
 
         if self._shared_id != id(shared):

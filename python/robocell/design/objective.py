@@ -166,7 +166,8 @@ def pareto_front(evals: list[Evaluation], criteria: list[str]) -> list[Evaluatio
     for e in ok:
         a = vs[e.key]
         dominated = any(
-            all(x <= y for x, y in zip(vs[f.key], a, strict=True)) and any(x < y for x, y in zip(vs[f.key], a, strict=True))
+            all(x <= y for x, y in zip(vs[f.key], a, strict=True))
+            and any(x < y for x, y in zip(vs[f.key], a, strict=True))
             for f in ok
             if f.key != e.key
         )

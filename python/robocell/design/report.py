@@ -65,10 +65,17 @@ def pareto_svg(result: DesignResult) -> str | None:
     k = result.criteria[0]
     unit = {"energy": "J", "footprint_area": "m²", "peak_force": "of the limit", "joint_travel": "rad"}[k]
     fig, ax = plt.subplots(figsize=(6, 4))
-    ax.scatter([e.metrics.get(k, math.nan) for e in ok], [e.cycle_time for e in ok], s=12, c="#999", label="working")
+    ax.scatter(
+        [e.metrics.get(k, math.nan) for e in ok], [e.cycle_time for e in ok], s=12, c="#999", label="working"
+    )
     front = sorted(result.pareto, key=lambda e: e.metrics.get(k, math.nan))
-    ax.plot([e.metrics.get(k, math.nan) for e in front], [e.cycle_time for e in front], "o-", c="#c0392b",
-            label="Pareto front")
+    ax.plot(
+        [e.metrics.get(k, math.nan) for e in front],
+        [e.cycle_time for e in front],
+        "o-",
+        c="#c0392b",
+        label="Pareto front",
+    )
     ax.set_xlabel(f"{k.replace('_', ' ')} ({unit})")
     ax.set_ylabel("cycle time (s, first pass)")
     ax.legend()
@@ -93,16 +100,33 @@ def heatmap_svg(result: DesignResult) -> str | None:
     unit = result.loaded.cell.units.length
     fig, ax = plt.subplots(figsize=(6, 5))
     if ok:
-        sc = ax.scatter([e.values["base.x"] for e in ok], [e.values["base.y"] for e in ok],
-                        c=[e.cycle_time for e in ok], cmap="viridis_r", s=40)
+        sc = ax.scatter(
+            [e.values["base.x"] for e in ok],
+            [e.values["base.y"] for e in ok],
+            c=[e.cycle_time for e in ok],
+            cmap="viridis_r",
+            s=40,
+        )
         fig.colorbar(sc, ax=ax, label="cycle time (s)")
     if bad:
-        ax.scatter([e.values["base.x"] for e in bad], [e.values["base.y"] for e in bad], marker="x", c="#c0392b",
-                   s=25, label="does not work")
+        ax.scatter(
+            [e.values["base.x"] for e in bad],
+            [e.values["base.y"] for e in bad],
+            marker="x",
+            c="#c0392b",
+            s=25,
+            label="does not work",
+        )
         ax.legend()
     if result.best is not None:
-        ax.scatter([result.best.values["base.x"]], [result.best.values["base.y"]], marker="*", s=250,
-                   facecolors="none", edgecolors="k")
+        ax.scatter(
+            [result.best.values["base.x"]],
+            [result.best.values["base.y"]],
+            marker="*",
+            s=250,
+            facecolors="none",
+            edgecolors="k",
+        )
     ax.set_xlabel(f"robot base x ({unit})")
     ax.set_ylabel(f"robot base y ({unit})")
     ax.set_aspect("equal", adjustable="datalim")
@@ -129,17 +153,23 @@ def render_design_html(result: DesignResult, best_report: str | None) -> str:
     w, b = r.as_written, r.best
     comp = (
         f"<tr><td>as written</td><td>{_f(w.cycle_time)}</td><td>{e(w.status)}</td>"
-        + "".join(f"<td>{_f(w.metrics.get(c))}</td>" for c in crit) + "</tr>"
+        + "".join(f"<td>{_f(w.metrics.get(c))}</td>" for c in crit)
+        + "</tr>"
     )
     if b is not None:
         comp += (
             f"<tr><td>best</td><td>{_f(b.cycle_time)}</td><td>{e(b.status)}</td>"
-            + "".join(f"<td>{_f(b.metrics.get(c))}</td>" for c in crit) + "</tr>"
+            + "".join(f"<td>{_f(b.metrics.get(c))}</td>" for c in crit)
+            + "</tr>"
         )
     hc = "".join(f"<th>{e(c)}</th>" for c in crit)
     pareto, heat = pareto_svg(r), heatmap_svg(r)
-    link = f'<p>The best layout planned in full: <a href="{e(best_report)}">its cell report</a>, ' \
-           f'file <a href="best_cell.yaml">best_cell.yaml</a>.</p>' if best_report else ""
+    link = (
+        f'<p>The best layout planned in full: <a href="{e(best_report)}">its cell report</a>, '
+        f'file <a href="best_cell.yaml">best_cell.yaml</a>.</p>'
+        if best_report
+        else ""
+    )
     counts = ", ".join(f"{n} {k}" for k, n in sorted(st.get("status", {}).items()))
     return f"""<!doctype html>
 <html><head><meta charset="utf-8"><title>design of {e(r.loaded.cell.name)}</title>
@@ -158,7 +188,8 @@ svg{{max-width:100%;height:auto}}</style></head><body>
 {_f(st.get("candidates_per_second"))} candidates/s in the first pass.</p>
 <p>Varied: {e(", ".join(v.path for v in r.variables))}.</p>
 <h2>Top candidates (re-planned in full)</h2>
-<table><tr><th>#</th><th>values (file units)</th><th>status</th><th>cycle time (s)</th>{hc}<th>why not</th></tr>
+<table><tr><th>#</th><th>values (file units)</th><th>status</th><th>cycle time (s)</th>{hc}
+<th>why not</th></tr>
 {"".join(rows)}</table>
 {"<h2>Pareto front (first pass)</h2>" + pareto if pareto else ""}
 {"<h2>Cycle time over the robot base position (first pass)</h2>" + heat if heat else ""}
@@ -167,7 +198,10 @@ svg{{max-width:100%;height:auto}}</style></head><body>
 
 
 def write_design(
-    result: DesignResult, out_dir: str | os.PathLike[str], plan_best: bool = True, force: bool = True,
+    result: DesignResult,
+    out_dir: str | os.PathLike[str],
+    plan_best: bool = True,
+    force: bool = True,
     progress: Any = None,
 ) -> Path:
     """Write the design report into ``out_dir`` (module docstring); returns index.html."""

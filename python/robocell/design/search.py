@@ -93,7 +93,8 @@ class DesignResult:
         if self.best is not None:
             s = f"best layout: cycle time {self.best.cycle_time:.2f} s"
             if self.improvement is not None:
-                s += f" against {self.as_written.cycle_time:.2f} s as written ({-100 * self.improvement:+.1f} %)"
+                pct = -100 * self.improvement
+                s += f" against {self.as_written.cycle_time:.2f} s as written ({pct:+.1f} %)"
             return s
         counts = self.stats.get("status", {})
         reasons: dict[str, int] = {}
@@ -111,8 +112,12 @@ class DesignResult:
             "method": self.design.search.method,
             "seed": self.design.search.seed,
             "variables": [
-                {"path": v.path, "target": v.target, "range": None if v.choices else [v.lo, v.hi],
-                 "choices": list(v.choices) if v.choices else None}
+                {
+                    "path": v.path,
+                    "target": v.target,
+                    "range": None if v.choices else [v.lo, v.hi],
+                    "choices": list(v.choices) if v.choices else None,
+                }
                 for v in self.variables
             ],
             "criteria": self.criteria,
@@ -133,8 +138,15 @@ def fingerprint(lc: LoadedCell) -> str:
 
 
 class _Search:
-    def __init__(self, lc: LoadedCell, runner: Runner, store: Store | None, progress: Progress,
-                 budget: int, wall_time: float | None) -> None:
+    def __init__(
+        self,
+        lc: LoadedCell,
+        runner: Runner,
+        store: Store | None,
+        progress: Progress,
+        budget: int,
+        wall_time: float | None,
+    ) -> None:
         self.lc, self.runner, self.store, self.progress = lc, runner, store, progress
         self.ctx = Context.of(lc)
         self.cache: dict[tuple[str, str], Evaluation] = {}
@@ -263,8 +275,11 @@ def design_search(
     :meth:`DesignResult.message` says why)."""
     lc = cell if isinstance(cell, LoadedCell) else load_cell(cell)
     d = the_design(lc)
-    upd = {k: v for k, v in (("budget", budget), ("seed", seed), ("method", method), ("wall_time", wall_time))
-           if v is not None}
+    upd = {
+        k: v
+        for k, v in (("budget", budget), ("seed", seed), ("method", method), ("wall_time", wall_time))
+        if v is not None
+    }
     if upd:
         d = d.model_copy(update={"search": d.search.model_copy(update=upd)})
         lc = LoadedCell(lc.cell.model_copy(update={"design": d}), lc.file, lc.marks, lc.base_dir, lc.remap)
@@ -303,7 +318,9 @@ def design_search(
             "evaluation_seconds": s.plan_seconds,
             "candidates_per_second": len(first) / max(elapsed - full_s, 1e-9),
         }
-        return DesignResult(lc, d, vs, first, top, best, written, pareto_front(first, criteria), criteria, stats)
+        return DesignResult(
+            lc, d, vs, first, top, best, written, pareto_front(first, criteria), criteria, stats
+        )
     finally:
         if st is not None:
             st.close()

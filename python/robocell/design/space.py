@@ -92,9 +92,13 @@ class EquipmentSpace(_Strict):
         if self.arc is not None and (self.x is not None or self.y is not None):
             raise ValueError("give the place either as `x`/`y` ranges or as an `arc`, not both")
         if self.orientation is not None and self.rotation is not None:
-            raise ValueError("give either `orientation` (choices relative to the robot) or `rotation`, not both")
+            raise ValueError(
+                "give either `orientation` (choices relative to the robot) or `rotation`, not both"
+            )
         if self.arc is not None and self.arc.face_center and (self.orientation or self.rotation):
-            raise ValueError("an `arc` with `face_center` sets the orientation; drop `orientation`/`rotation`")
+            raise ValueError(
+                "an `arc` with `face_center` sets the orientation; drop `orientation`/`rotation`"
+            )
         return self
 
 

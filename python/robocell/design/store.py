@@ -41,7 +41,9 @@ class Store:
         self.db.commit()
 
     def get(self, key: str, stage: str) -> Evaluation | None:
-        row = self.db.execute("SELECT data FROM evaluations WHERE key = ? AND stage = ?", (key, stage)).fetchone()
+        row = self.db.execute(
+            "SELECT data FROM evaluations WHERE key = ? AND stage = ?", (key, stage)
+        ).fetchone()
         return Evaluation.from_dict(json.loads(row[0])) if row else None
 
     def put(self, ev: Evaluation) -> None:
