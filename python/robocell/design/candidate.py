@@ -111,7 +111,7 @@ def candidate_cell(cell: Cell, design: Design, values: dict[str, Any], fast: boo
         x, y, z = e.frame.xyz
         rot = e.frame.rotation
         x, y = values.get(f"equipment.{e.id}.x", x), values.get(f"equipment.{e.id}.y", y)
-        if s.arc is not None:
+        if s.arc is not None and f"equipment.{e.id}.angle" in values:  # (the file as written has none)
             r = values.get(f"equipment.{e.id}.radius", s.arc.radius)
             a = float(values[f"equipment.{e.id}.angle"])
             a_rad = math.radians(a) if cell.units.angle == "deg" else a

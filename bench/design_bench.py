@@ -1,0 +1,121 @@
+"""The layout design search (docs/design.md): candidates per second in-process and on a
+Dask LocalCluster of 1 and 2 workers (measured in one run, so their ratio is on the same
+machine load), Dask's per-task overhead, and on every bundled example cell its designed
+cycle time against the file as written.
+
+    python bench/design_bench.py [--budget N] [--skip-examples]
+
+The first pass (robot.branch: posture, no motion variants) is what is timed per
+candidate; the top candidates' full re-plan and the file as written are timed apart.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import statistics
+import time
+from pathlib import Path
+
+from robocell.cell import load_cell
+from robocell.cell.description import LoadedCell
+from robocell.design import design_search
+from robocell.design.space import Design
+
+ROOT = Path(__file__).resolve().parent.parent
+DEMO = ROOT / "examples" / "design" / "two_machine_design.yaml"
+
+
+def _first_pass_rate(r) -> float:
+    s = r.stats
+    return s["candidates"] / max(s["seconds"] - s["seconds_full_replan"], 1e-9)
+
+
+def _noop(shared, x):
+    return x
+
+
+def speed(budget: int) -> None:
+    print(
+        f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+        f"Python {platform.python_version()}"
+    )
+    print(
+        f"demo design search (two_machine_design.yaml), first pass of {budget} candidates, top 1 re-planned"
+    )
+    r0 = design_search(DEMO, budget=budget, method="cma")
+    per = statistics.median(e.seconds for e in r0.evaluations if e.status in ("ok", "failed"))
+    print(f"  in-process      {_first_pass_rate(r0):6.2f} candidates/s  (median plan {per * 1e3:.0f} ms)")
+    try:
+        import dask.distributed as dd
+    except ImportError:
+        print("  dask not installed: pip install 'robocell[design]'")
+        return
+    rates = {}
+    for n in (1, 2):
+        t = time.perf_counter()
+        with (
+            dd.LocalCluster(
+                n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+            ) as cluster,
+            dd.Client(cluster) as client,
+        ):
+            start = time.perf_counter() - t
+            r = design_search(DEMO, budget=budget, method="cma", client=client)
+            rates[n] = _first_pass_rate(r)
+            same = [e.key for e in r.evaluations] == [e.key for e in r0.evaluations]
+            print(
+                f"  dask {n} worker(s) {rates[n]:6.2f} candidates/s  (cluster start {start:.1f} s; "
+                f"same candidates and best as in-process: {same and r.best.key == r0.best.key})"
+            )
+            if n == 2:
+                from robocell.design.executor import DaskRunner
+
+                runner = DaskRunner(client)
+                k = 400
+                t = time.perf_counter()
+                list(runner.run(_noop, "shared", [(i,) for i in range(k)]))
+                over = (time.perf_counter() - t) / k
+                print(f"  dask per-task overhead (no-op task, 2 workers): {over * 1e3:.2f} ms")
+    print(f"  speed-up of 2 workers over 1: {rates[2] / rates[1]:.2f}x")
+
+
+def examples() -> None:
+    print(
+        "bundled example cells: base free within ±100 mm of the file's (3 x 3 grid), designed vs as written"
+    )
+    for path in sorted((ROOT / "examples" / "cells").glob("*.yaml")):
+        lc = load_cell(path)
+        if lc.cell.robots is not None:
+            print(f"  {path.name:28} several robots: the design search places one robot (not applicable)")
+            continue
+        x, y, _ = lc.cell.the_robot.base.xyz
+        s = {"length": lc.cell.units.length}
+        d = 100.0 if s["length"] == "mm" else (10.0 if s["length"] == "cm" else 0.1)
+        design = Design.model_validate(
+            {
+                "base": {"x": [x - d, x + d], "y": [y - d, y + d]},
+                "search": {"method": "grid", "grid": 3, "top": 2},
+            }
+        )
+        dl = LoadedCell(lc.cell.model_copy(update={"design": design}), lc.file, lc.marks, lc.base_dir)
+        t = time.perf_counter()
+        r = design_search(dl)
+        w = r.as_written
+        wt = f"{w.cycle_time:.2f} s" if w.ok else f"not ok ({w.status})"
+        print(f"  {path.name:28} as written {wt:>18}; {r.message()}  [{time.perf_counter() - t:.0f} s]")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--budget", type=int, default=40)
+    ap.add_argument("--skip-examples", action="store_true")
+    a = ap.parse_args()
+    speed(a.budget)
+    if not a.skip_examples:
+        examples()
+
+
+if __name__ == "__main__":
+    main()
