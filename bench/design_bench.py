@@ -42,7 +42,7 @@ def speed(budget: int) -> None:
         f"Python {platform.python_version()}"
     )
     print(
-        f"demo design search (two_machine_design.yaml), first pass of {budget} candidates, top 1 re-planned"
+        f"demo design search (two_machine_design.yaml), first pass of {budget} candidates"
     )
     r0 = design_search(DEMO, budget=budget, method="cma")
     per = statistics.median(e.seconds for e in r0.evaluations if e.status in ("ok", "failed"))

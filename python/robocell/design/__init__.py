@@ -4,7 +4,7 @@ scene — searched for the shortest verified cycle with a Pareto front over seco
 criteria, in-process or on Dask.
 
 >>> from robocell.design import design_search
->>> r = design_search("examples/cells/design_cell.yaml", budget=40)
+>>> r = design_search("examples/design/two_machine_design.yaml", budget=40)
 >>> r.best.cycle_time, r.as_written.cycle_time, r.improvement
 """
 

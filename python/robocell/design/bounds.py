@@ -122,7 +122,10 @@ def _separated(a: np.ndarray, b: np.ndarray) -> bool:
 
 
 def _inside(poly: np.ndarray, p: np.ndarray) -> bool:
-    s = [float(np.cross(poly[(k + 1) % len(poly)] - poly[k], p - poly[k])) for k in range(len(poly))]
+    s = []
+    for k in range(len(poly)):
+        e, d = poly[(k + 1) % len(poly)] - poly[k], p - poly[k]
+        s.append(float(e[0] * d[1] - e[1] * d[0]))
     return all(x > 0 for x in s) or all(x < 0 for x in s)
 
 
