@@ -21,6 +21,7 @@ from pathlib import Path
 from robocell.cell import load_cell
 from robocell.cell.description import LoadedCell
 from robocell.design import design_search
+from robocell.design.executor import SINGLE_THREADED
 from robocell.design.space import Design
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -32,6 +33,14 @@ def _first_pass_rate(r) -> float:
     return s["candidates"] / max(s["seconds"] - s["seconds_full_replan"], 1e-9)
 
 
+def _cpu(r) -> str:
+    """Candidates per CPU-second of the first pass (what one idle core would do) and the
+    machine's load average while it ran (this machine is shared)."""
+    planned = [e for e in r.evaluations if e.cpu_seconds > 0]
+    cpu = sum(e.cpu_seconds for e in planned)
+    return f"{len(planned) / max(cpu, 1e-9):.2f} per CPU-second, load average {os.getloadavg()[0]:.1f}"
+
+
 def _noop(shared, x):
     return x
 
@@ -41,12 +50,13 @@ def speed(budget: int) -> None:
         f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
         f"Python {platform.python_version()}"
     )
-    print(
-        f"demo design search (two_machine_design.yaml), first pass of {budget} candidates"
-    )
+    print(f"demo design search (two_machine_design.yaml), first pass of {budget} candidates")
     r0 = design_search(DEMO, budget=budget, method="cma")
     per = statistics.median(e.seconds for e in r0.evaluations if e.status in ("ok", "failed"))
-    print(f"  in-process      {_first_pass_rate(r0):6.2f} candidates/s  (median plan {per * 1e3:.0f} ms)")
+    print(
+        f"  in-process      {_first_pass_rate(r0):6.2f} candidates/s wall  ({_cpu(r0)}; "
+        f"median plan {per * 1e3:.0f} ms wall)"
+    )
     try:
         import dask.distributed as dd
     except ImportError:
@@ -57,7 +67,12 @@ def speed(budget: int) -> None:
         t = time.perf_counter()
         with (
             dd.LocalCluster(
-                n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+                n_workers=n,
+                threads_per_worker=1,
+                processes=True,
+                host="127.0.0.1",
+                dashboard_address=None,
+                env=dict(SINGLE_THREADED),
             ) as cluster,
             dd.Client(cluster) as client,
         ):
@@ -66,7 +81,8 @@ def speed(budget: int) -> None:
             rates[n] = _first_pass_rate(r)
             same = [e.key for e in r.evaluations] == [e.key for e in r0.evaluations]
             print(
-                f"  dask {n} worker(s) {rates[n]:6.2f} candidates/s  (cluster start {start:.1f} s; "
+                f"  dask {n} worker(s) {rates[n]:6.2f} candidates/s wall  ({_cpu(r)}; "
+                f"cluster start {start:.1f} s; "
                 f"same candidates and best as in-process: {same and r.best.key == r0.best.key})"
             )
             if n == 2:

@@ -61,7 +61,7 @@ def evaluate(ctx: Context, values: dict[str, Any], stage: str, best: float | Non
     pass, ``full``: as the file says); ``best``: the best cycle time found before this
     candidate's batch (s) — a candidate whose lower bound is not below it is pruned.
     Returns :meth:`Evaluation.to_dict` (plain data, cheap to send back)."""
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     lc0 = context_cell(ctx)
     design = lc0.cell.design
     assert design is not None
@@ -93,6 +93,7 @@ def evaluate(ctx: Context, values: dict[str, Any], stage: str, best: float | Non
     else:
         ev = _plan(lc, key, values, stage, scr.cycle_lower_bound)
     ev.seconds = time.perf_counter() - t0
+    ev.cpu_seconds = time.process_time() - c0
     return ev.to_dict()
 
 

@@ -93,6 +93,11 @@ class DaskRunner:
 
 Runner = InProcess | FuturesRunner | DaskRunner
 
+#: Environment of the LocalCluster's worker processes: the native extension's thread pool
+#: (Rayon: batched FK, IK, dynamics) at one thread, so N workers use N cores instead of
+#: each one starting a pool over every core.
+SINGLE_THREADED = {"RAYON_NUM_THREADS": "1"}
+
 
 def _dask() -> Any:
     try:
@@ -114,7 +119,7 @@ def make_runner(
     """The runner for the arguments, first that applies: ``client`` (a Dask client) —
     ``executor`` — ``scheduler`` (``tcp://HOST:PORT``: connect a client) — ``workers`` ≥ 1
     (a LocalCluster of that many single-threaded worker processes on the loopback
-    interface, no dashboard) — else in-process."""
+    interface, no dashboard, :data:`SINGLE_THREADED`) — else in-process."""
     if client is not None:
         return DaskRunner(client)
     if executor is not None:
@@ -131,6 +136,7 @@ def make_runner(
             processes=True,
             host="127.0.0.1",
             dashboard_address=None,
+            env=dict(SINGLE_THREADED),
         )
         c = dd.Client(cluster)
         return DaskRunner(c, [c, cluster])

@@ -51,6 +51,9 @@ class Evaluation:
     seconds: float = 0.0
     #: How far outside the cheap tests the candidate is (m), for ranking infeasible ones.
     violation: float = 0.0
+    #: CPU time of the evaluation (s, its worker process) — unlike ``seconds``, it does
+    #: not grow when other processes share the core.
+    cpu_seconds: float = 0.0
 
     @property
     def ok(self) -> bool:
@@ -80,6 +83,7 @@ class Evaluation:
             "stage": self.stage,
             "seconds": self.seconds,
             "violation": self.violation,
+            "cpu_seconds": self.cpu_seconds,
         }
 
     @staticmethod
@@ -96,6 +100,7 @@ class Evaluation:
             d.get("stage", "fast"),
             float(d.get("seconds", 0.0)),
             float(d.get("violation", 0.0)),
+            float(d.get("cpu_seconds", 0.0)),
         )
 
 

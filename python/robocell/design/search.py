@@ -93,8 +93,10 @@ class DesignResult:
         if self.best is not None:
             s = f"best layout: cycle time {self.best.cycle_time:.2f} s"
             if self.improvement is not None:
-                pct = -100 * self.improvement
+                pct = -100 * self.improvement + 0.0  # (no "-0.0 %")
                 s += f" against {self.as_written.cycle_time:.2f} s as written ({pct:+.1f} %)"
+                if self.improvement < 0:
+                    s += "; no candidate beats the file as written"
             return s
         counts = self.stats.get("status", {})
         reasons: dict[str, int] = {}
@@ -156,6 +158,7 @@ class _Search:
         self.t0 = time.perf_counter()
         self.planned = 0  # evaluations run here (not taken from the store)
         self.plan_seconds = 0.0
+        self.cpu_seconds = 0.0
 
     def out_of_time(self) -> bool:
         return self.wall_time is not None and time.perf_counter() - self.t0 > self.wall_time
@@ -179,6 +182,7 @@ class _Search:
             self.cache[(todo[i][0], stage)] = ev
             self.planned += 1
             self.plan_seconds += ev.seconds
+            self.cpu_seconds += ev.cpu_seconds
             if self.store:
                 self.store.put(ev)
         out = [self.cache[(k, stage)] for k in keys]
@@ -316,6 +320,7 @@ def design_search(
             "seconds": elapsed,
             "seconds_full_replan": full_s,
             "evaluation_seconds": s.plan_seconds,
+            "evaluation_cpu_seconds": s.cpu_seconds,
             "candidates_per_second": len(first) / max(elapsed - full_s, 1e-9),
         }
         return DesignResult(
