@@ -45,6 +45,10 @@ def _noop(shared, x):
     return x
 
 
+def _ident(x):
+    return x
+
+
 def speed(budget: int) -> None:
     print(
         f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
@@ -88,12 +92,19 @@ def speed(budget: int) -> None:
             if n == 2:
                 from robocell.design.executor import DaskRunner
 
-                runner = DaskRunner(client)
                 k = 400
                 t = time.perf_counter()
+                client.gather(client.map(_ident, range(k), pure=False))
+                one = (time.perf_counter() - t) / k
+                runner = DaskRunner(client)
+                t = time.perf_counter()
                 list(runner.run(_noop, "shared", [(i,) for i in range(k)]))
-                over = (time.perf_counter() - t) / k
-                print(f"  dask per-task overhead (no-op task, 2 workers): {over * 1e3:.2f} ms")
+                chunked = (time.perf_counter() - t) / k
+                print(
+                    f"  dask overhead, 2 workers, no-op work: {one * 1e3:.2f} ms per task (one task each), "
+                    f"{chunked * 1e3:.2f} ms per candidate as the search sends them (chunks), "
+                    f"load average {os.getloadavg()[0]:.1f}"
+                )
     print(f"  speed-up of 2 workers over 1: {rates[2] / rates[1]:.2f}x")
 
 

@@ -112,15 +112,10 @@ def test_cma_search_is_seeded():
 
 
 def test_two_dask_workers_give_the_in_process_result(symmetric):
-    dd = pytest.importorskip("dask.distributed")
-    with (
-        dd.LocalCluster(
-            n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
-        ) as cluster,
-        dd.Client(cluster) as client,
-    ):
-        r = design_search(SYMMETRIC, client=client)
-        assert r.stats["workers"] == 2 and r.stats["runner"] == "dask"
+    pytest.importorskip("dask.distributed")
+    # workers=2: the search starts its own LocalCluster (loopback, no dashboard) and stops it
+    r = design_search(SYMMETRIC, workers=2)
+    assert r.stats["workers"] == 2 and r.stats["runner"] == "dask"
     assert _summary(r) == _summary(symmetric)
 
 

@@ -55,10 +55,16 @@ class FuturesRunner:
         pass
 
 
+def _apply_chunk(
+    chunk: list[tuple[int, tuple[Any, ...]]], fn: Callable[..., Any], shared: Any
+) -> list[tuple[int, Any]]:
+    return [(i, fn(shared, *task)) for i, task in chunk]
+
+
 class DaskRunner:
     """Evaluate through a ``dask.distributed`` client: the shared context is scattered to
-    every worker once, then one task per candidate (``pure=False``: a candidate is never
-    taken from Dask's cache for another). ``owned`` clients (and clusters) are closed by
+    every worker once, then each batch goes as two chunks of candidates per worker
+    (``pure=False``: nothing is taken from Dask's cache). ``owned`` clients (and clusters) are closed by
     :meth:`close`."""
 
     name = "dask"
@@ -81,10 +87,14 @@ class DaskRunner:
         if self._shared_id != id(shared):
             self._shared = self.client.scatter(shared, broadcast=True, hash=False)
             self._shared_id = id(shared)
-        futs = [self.client.submit(fn, self._shared, *t, pure=False) for t in tasks]
-        index = {f.key: i for i, f in enumerate(futs)}
-        for f in dask_completed(futs):
-            yield index[f.key], f.result()
+        # One message for the batch (client.map); the tasks go in chunks, two per worker,
+        # so Dask's per-task cost (scheduler round trips, tens of ms on a loaded machine,
+        # docs/performance.md) is paid per chunk, not per candidate.
+        n = max(1, -(-len(tasks) // (2 * self.workers)))
+        chunks = [list(enumerate(tasks))[k : k + n] for k in range(0, len(tasks), n)]
+        futs = self.client.map(_apply_chunk, chunks, fn=fn, shared=self._shared, pure=False)
+        for _, res in dask_completed(futs, with_results=True):
+            yield from res
 
     def close(self) -> None:
         for x in self.owned:
