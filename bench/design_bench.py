@@ -21,7 +21,7 @@ from pathlib import Path
 from robocell.cell import load_cell
 from robocell.cell.description import LoadedCell
 from robocell.design import design_search
-from robocell.design.executor import SINGLE_THREADED
+from robocell.design.executor import local_cluster
 from robocell.design.space import Design
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -69,17 +69,7 @@ def speed(budget: int) -> None:
     rates = {}
     for n in (1, 2):
         t = time.perf_counter()
-        with (
-            dd.LocalCluster(
-                n_workers=n,
-                threads_per_worker=1,
-                processes=True,
-                host="127.0.0.1",
-                dashboard_address=None,
-                env=dict(SINGLE_THREADED),
-            ) as cluster,
-            dd.Client(cluster) as client,
-        ):
+        with local_cluster(n) as cluster, dd.Client(cluster) as client:
             start = time.perf_counter() - t
             r = design_search(DEMO, budget=budget, method="cma", client=client)
             rates[n] = _first_pass_rate(r)

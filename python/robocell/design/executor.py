@@ -139,8 +139,25 @@ def make_runner(
         c = dd.Client(scheduler)
         return DaskRunner(c, [c])
     if workers is not None and workers >= 1:
-        dd = _dask()
-        cluster = dd.LocalCluster(
+        cluster = local_cluster(workers)
+        c = _dask().Client(cluster)
+        return DaskRunner(c, [c, cluster])
+    return InProcess()
+
+
+def local_cluster(workers: int) -> Any:
+    """A LocalCluster for the search: ``workers`` single-threaded worker processes on the
+    loopback interface, no dashboard, the native thread pool at one thread
+    (:data:`SINGLE_THREADED`), and glibc's own memory-trimming policy: Dask's nannies
+    set ``MALLOC_TRIM_THRESHOLD_=65536`` in their workers by default, which makes the
+    planner's many small NumPy arrays go back and forth to the system — it doubled the
+    CPU time of a candidate (0.34 s against 0.18 s per first-pass plan of the demo,
+    docs/performance.md)."""
+    import dask
+
+    dd = _dask()
+    with dask.config.set({"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None}):
+        return dd.LocalCluster(
             n_workers=workers,
             threads_per_worker=1,
             processes=True,
@@ -148,6 +165,3 @@ def make_runner(
             dashboard_address=None,
             env=dict(SINGLE_THREADED),
         )
-        c = dd.Client(cluster)
-        return DaskRunner(c, [c, cluster])
-    return InProcess()
