@@ -148,7 +148,7 @@ def make_runner(
 def local_cluster(workers: int) -> Any:
     """A LocalCluster for the search: ``workers`` single-threaded worker processes on the
     loopback interface, no dashboard, the native thread pool at one thread
-    (:data:`SINGLE_THREADED`), and glibc's own memory-trimming policy: Dask's nannies
+    (:data:`SINGLE_THREADED`), no worker profiler, and glibc's own memory-trimming policy: Dask's nannies
     set ``MALLOC_TRIM_THRESHOLD_=65536`` in their workers by default, which makes the
     planner's many small NumPy arrays go back and forth to the system — it doubled the
     CPU time of a candidate (0.34 s against 0.18 s per first-pass plan of the demo,
@@ -156,7 +156,13 @@ def local_cluster(workers: int) -> Any:
     import dask
 
     dd = _dask()
-    with dask.config.set({"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None}):
+    quiet = {
+        "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,
+        # the workers' statistical profiler samples the running task's stack every 10 ms
+        # (13 % of a candidate's CPU time in our measurement); the search never reads it
+        "distributed.worker.profile.enabled": False,
+    }
+    with dask.config.set(quiet):
         return dd.LocalCluster(
             n_workers=workers,
             threads_per_worker=1,
