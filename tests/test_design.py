@@ -113,8 +113,13 @@ def test_cma_search_is_seeded():
 
 def test_two_dask_workers_give_the_in_process_result(symmetric):
     pytest.importorskip("dask.distributed")
-    # workers=2: the search starts its own LocalCluster (loopback, no dashboard) and stops it
-    r = design_search(SYMMETRIC, workers=2)
+    from robocell.design.executor import local_cluster
+
+    # the search's own LocalCluster (loopback, no dashboard), reached by its scheduler's
+    # address as a real cluster would be; started and stopped here
+    with local_cluster(2) as cluster:
+        assert cluster.scheduler_address.startswith("tcp://127.0.0.1:")
+        r = design_search(SYMMETRIC, scheduler=cluster.scheduler_address)
     assert r.stats["workers"] == 2 and r.stats["runner"] == "dask"
     assert _summary(r) == _summary(symmetric)
 

@@ -70,6 +70,33 @@ def test_candidate_cell_writes_the_values_in():
     assert str(err).startswith(f"{DEMO}:") and err.line is not None
 
 
+def test_robot_scene_and_region_choices():
+    text = (ROOT / "tests" / "design" / "symmetric_cell.yaml").read_text()
+    text = text.replace(
+        "  base: {x: [-100, 100], y: [-100, 100]}\n",
+        "  base: {x: [-100, 100]}\n  equipment: [{id: M1, x: [-400, -300], y: [550, 650]}]\n"
+        "  robots: [ur5, irb140]\n  scenes: [one_gripper]\n",
+    )
+    lc = parse_cell(text, "choices.yaml")
+    d = the_design(lc)
+    vs = variables(d)
+    assert [v.target for v in vs] == ["base.x", "equipment.M1.x", "equipment.M1.y", "robot.model", "scene"]
+    vals = decode(vs, [0.5, 0.0, 1.0, 0.9, 0.1])
+    assert vals == {
+        "base.x": 0.0,
+        "equipment.M1.x": -400.0,
+        "equipment.M1.y": 650.0,
+        "robot.model": "irb140",
+        "scene": "one_gripper",
+    }
+    c = candidate_cell(lc.cell, d, vals)
+    assert c.the_robot.model == "irb140" and c.the_robot.posture is None  # the ur5's posture dropped
+    m1 = next(e for e in c.equipment if e.id == "M1")
+    assert m1.frame.xyz == (-400.0, 650.0, 0.0) and m1.frame.rotation == -60.0  # place only
+    same = candidate_cell(lc.cell, d, {**vals, "robot.model": "ur5"})
+    assert same.the_robot.posture == lc.cell.the_robot.posture
+
+
 def test_reach_bound_is_above_the_sampled_reach():
     lc = load_cell(DEMO)
     arm = arm_bounds(lc)

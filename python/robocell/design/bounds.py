@@ -27,6 +27,7 @@ Units: SI (m, s).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -129,7 +130,7 @@ def _inside(poly: np.ndarray, p: np.ndarray) -> bool:
     return all(x > 0 for x in s) or all(x < 0 for x in s)
 
 
-def screen(lc: LoadedCell, arm: ArmBounds, operator_sides: dict[str, str], scene: str) -> Screening:
+def screen(lc: LoadedCell, arm: ArmBounds, operator_sides: Mapping[str, str], scene: str) -> Screening:
     """Run the cheap tests on a candidate cell (module docstring)."""
     from robocell.cell.collision import equipment_boxes
 
@@ -170,8 +171,8 @@ def screen(lc: LoadedCell, arm: ArmBounds, operator_sides: dict[str, str], scene
                 violation += 0.1
     for eid, side in operator_sides.items():
         E = frame_pose(lc.equipment(eid).frame, c.units)
-        d = (E[:3, :3] @ direction(side))[:2]  # type: ignore[arg-type]
-        beyond = float(np.dot(o[:2] - E[:2, 3], d))
+        side_cell = (E[:3, :3] @ direction(side))[:2]  # type: ignore[arg-type,operator]
+        beyond = float(np.dot(o[:2] - E[:2, 3], side_cell))
         if beyond > 0:
             reasons.append(f"the robot base stands on the operator's side ({side}) of {eid}")
             violation += beyond

@@ -66,12 +66,16 @@ def pareto_svg(result: DesignResult) -> str | None:
     unit = {"energy": "J", "footprint_area": "m²", "peak_force": "of the limit", "joint_travel": "rad"}[k]
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.scatter(
-        [e.metrics.get(k, math.nan) for e in ok], [e.cycle_time for e in ok], s=12, c="#999", label="working"
+        [e.metrics.get(k, math.nan) for e in ok],
+        [float(e.cycle_time or 0.0) for e in ok],
+        s=12,
+        c="#999",
+        label="working",
     )
     front = sorted(result.pareto, key=lambda e: e.metrics.get(k, math.nan))
     ax.plot(
         [e.metrics.get(k, math.nan) for e in front],
-        [e.cycle_time for e in front],
+        [float(e.cycle_time or 0.0) for e in front],
         "o-",
         c="#c0392b",
         label="Pareto front",
@@ -103,7 +107,7 @@ def heatmap_svg(result: DesignResult) -> str | None:
         sc = ax.scatter(
             [e.values["base.x"] for e in ok],
             [e.values["base.y"] for e in ok],
-            c=[e.cycle_time for e in ok],
+            c=[float(e.cycle_time or 0.0) for e in ok],
             cmap="viridis_r",
             s=40,
         )

@@ -201,7 +201,8 @@ class _Search:
 
 def _take(vals: list[dict[str, Any]], seen: list[str], room: int) -> list[dict[str, Any]]:
     """The first ``room`` candidates not seen yet (repeats are kept: they cost nothing)."""
-    out, new = [], set()
+    out: list[dict[str, Any]] = []
+    new: set[str] = set()
     for v in vals:
         k = candidate_key(v)
         if k in seen or k in new:
@@ -305,7 +306,7 @@ def design_search(
         full_s = time.perf_counter() - t_full
         top = sorted(top, key=lambda e: (not e.ok, e.fitness(), e.key))
         best = next((e for e in top if e.ok), None)
-        criteria = list(d.objective.pareto)
+        criteria: list[str] = list(d.objective.pareto)
         status: dict[str, int] = {}
         for e in first:
             status[e.status] = status.get(e.status, 0) + 1

@@ -110,7 +110,7 @@ class ObjectiveSpec(_Strict):
     energy), ``peak_force`` (largest drive force / its limit), ``joint_travel`` (rad/m per
     cycle, Σ over moves and joints of |Δq|)."""
 
-    pareto: list[Secondary] = Field(default_factory=lambda: ["energy", "footprint_area"])
+    pareto: list[Secondary] = ["energy", "footprint_area"]
 
 
 class SearchSpec(_Strict):
@@ -142,8 +142,8 @@ class Design(_Strict):
     robots: list[str] | None = Field(None, min_length=1)
     #: Service scenes to choose among (each must apply to the cell).
     scenes: list[SceneName] | None = Field(None, min_length=1)
-    objective: ObjectiveSpec = ObjectiveSpec()
-    search: SearchSpec = SearchSpec()
+    objective: ObjectiveSpec = Field(default_factory=ObjectiveSpec)
+    search: SearchSpec = Field(default_factory=SearchSpec)  # type: ignore[arg-type]
 
 
 @dataclass(frozen=True)
