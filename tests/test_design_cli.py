@@ -63,3 +63,13 @@ def test_cli_refuses_another_directory_and_bad_blocks(cli, tmp_path):
     assert (
         r.returncode == 2 and "design.equipment[0].id" in r.stderr and len(r.stderr.strip().splitlines()) == 1
     )
+
+
+def test_cli_design_where_nothing_works_exits_1(cli, tmp_path):
+    text = SYMMETRIC.read_text().replace("base: {x: [-100, 100], y: [-100, 100]}", "base: {x: [3000, 4000]}")
+    cell = tmp_path / "far.yaml"
+    cell.write_text(text)
+    r = cli("cell", "design", str(cell), "--out", str(tmp_path / "o"), "--budget", "3", "--quiet")
+    assert r.returncode == 1, r.stderr
+    assert "no candidate works (3 infeasible)" in r.stdout and "beyond the arm's reach" in r.stdout
+    assert (tmp_path / "o" / "index.html").exists() and not (tmp_path / "o" / "best_cell.yaml").exists()
