@@ -100,6 +100,12 @@ def test_a_design_where_nothing_works_is_a_result(tmp_path):
     assert json.loads((tmp_path / "out" / "design.json").read_text())["best"] is None
 
 
+def test_wall_time_bound_stops_after_a_batch():
+    lc = parse_cell(_sym_text(population=3, top=1), str(SYMMETRIC), SYMMETRIC.parent)
+    r = design_search(lc, wall_time=1e-3)
+    assert len(r.evaluations) == 3 and r.stats["stopped_by"] == "the wall-time bound"
+
+
 def test_cma_search_is_seeded():
     lc = parse_cell(_sym_text(method="cma", budget=6, population=3, top=1), str(SYMMETRIC), SYMMETRIC.parent)
     a = design_search(lc)

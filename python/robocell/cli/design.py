@@ -89,7 +89,7 @@ def design(args: argparse.Namespace) -> int:
     print(
         f"{st['candidates']} candidates ({', '.join(f'{n} {k}' for k, n in sorted(st['status'].items()))}), "
         f"{st['planned_here']} planned in this run, {st['from_store']} from the store; "
-        f"{time.perf_counter() - t0:.1f} s on {st['workers']} worker(s)"
+        f"{time.perf_counter() - t0:.1f} s on {st['workers']} worker(s); stopped by {st['stopped_by']}"
     )
     print(f"report: {index.resolve()}")
     return 0 if res.best is not None else 1

@@ -189,7 +189,8 @@ svg{{max-width:100%;height:auto}}</style></head><body>
 <p>{e(r.design.search.method)}, seed {r.design.search.seed}: {st.get("candidates")} candidates ({e(counts)}),
 {st.get("planned_here")} evaluated in this run, {st.get("from_store")} taken from the store,
 {st.get("workers")} worker(s) ({e(str(st.get("runner")))}), {_f(st.get("seconds"), "{:.1f}")} s,
-{_f(st.get("candidates_per_second"))} candidates/s in the first pass.</p>
+{_f(st.get("candidates_per_second"))} candidates/s in the first pass;
+stopped by {e(str(st.get("stopped_by")))}.</p>
 <p>Varied: {e(", ".join(v.path for v in r.variables))}.</p>
 <h2>Top candidates (re-planned in full)</h2>
 <table><tr><th>#</th><th>values (file units)</th><th>status</th><th>cycle time (s)</th>{hc}

@@ -159,9 +159,15 @@ class _Search:
         self.planned = 0  # evaluations run here (not taken from the store)
         self.plan_seconds = 0.0
         self.cpu_seconds = 0.0
+        #: Why the first pass stopped.
+        self.stopped = "the budget"
 
     def out_of_time(self) -> bool:
-        return self.wall_time is not None and time.perf_counter() - self.t0 > self.wall_time
+        """The wall-time bound is reached (never before the first batch)."""
+        if self.wall_time is None or not self.order or time.perf_counter() - self.t0 <= self.wall_time:
+            return False
+        self.stopped = "the wall-time bound"
+        return True
 
     def batch(self, values: list[dict[str, Any]], stage: str) -> list[Evaluation]:
         """Evaluate a batch (cached and stored ones are not planned again), in order."""
@@ -244,10 +250,15 @@ def _run_cma(s: _Search, vs: list[Variable], d: Design) -> None:
         es.tell(X, [fit[k] for k in keys])
         idle = idle + 1 if len(seen) == before else 0
         s.report()
+    if len(seen) < s.budget and s.stopped == "the budget":
+        s.stopped = "CMA-ES converged" if es.stop() else "no new candidates in 30 generations"
 
 
 def _run_grid(s: _Search, vs: list[Variable], d: Design) -> None:
-    pts = grid_points(vs, d.search.grid)[: s.budget]
+    pts = grid_points(vs, d.search.grid)
+    if len(pts) <= s.budget:
+        s.stopped = "the end of the grid"
+    pts = pts[: s.budget]
     size = d.search.population or 8
     for k in range(0, len(pts), size):
         if s.out_of_time():
@@ -313,6 +324,7 @@ def design_search(
         elapsed = time.perf_counter() - s.t0
         stats = {
             "candidates": len(first),
+            "stopped_by": s.stopped,
             "status": status,
             "planned_here": s.planned,
             "from_store": len(first) + len(top) + 1 - s.planned,
