@@ -49,8 +49,10 @@ def test_symmetric_cell_best_base_is_the_centre(symmetric):
     assert r.stats["status"]["ok"] == 2
     bad = [e for e in r.evaluations if not e.ok]
     assert all("unreachable" in e.reasons[0] for e in bad)
-    ok = {tuple(e.values.values()): e.cycle_time for e in r.evaluations if e.ok}
-    assert ok[(0.0, 0.0)] < ok[(100.0, 0.0)]
+    assert {tuple(e.values.values()) for e in r.evaluations if e.ok} == {(0.0, 0.0), (100.0, 0.0)}
+    # both re-planned in full (the first pass, on one IK branch, only ranks): the centre wins
+    full = {tuple(e.values.values()): e.cycle_time for e in r.top}
+    assert full[(0.0, 0.0)] < full[(100.0, 0.0)]
     # secondary criteria measured, the front holds working candidates only
     assert r.best.metrics["energy"] > 0 and r.best.metrics["footprint_area"] > 0
     assert all(e.ok for e in r.pareto) and r.pareto
