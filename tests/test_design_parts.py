@@ -75,12 +75,13 @@ def test_robot_scene_and_region_choices():
     text = text.replace(
         "  base: {x: [-100, 100], y: [-100, 100]}\n",
         "  base: {x: [-100, 100]}\n  equipment: [{id: M1, x: [-400, -300], y: [550, 650]}]\n"
-        "  robots: [ur5, irb140]\n  scenes: [one_gripper]\n",
+        "  robots: [ur5, irb140]\n  scenes: [one_gripper, optimal]\n",
     )
     lc = parse_cell(text, "choices.yaml")
     d = the_design(lc)
     vs = variables(d)
     assert [v.target for v in vs] == ["base.x", "equipment.M1.x", "equipment.M1.y", "robot.model", "scene"]
+    assert decode(vs, [0.5, 0.0, 1.0, 0.9, 0.9])["scene"] == "optimal"
     vals = decode(vs, [0.5, 0.0, 1.0, 0.9, 0.1])
     assert vals == {
         "base.x": 0.0,

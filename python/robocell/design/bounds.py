@@ -184,8 +184,8 @@ def screen(lc: LoadedCell, arm: ArmBounds, operator_sides: Mapping[str, str], sc
 def _scenes(lc: LoadedCell, scene: str) -> list[str]:
     from robocell.cell.run import applicable_scenes
 
-    if lc.cell.order is not None and scene in ("auto", "custom"):
-        return []  # a service order of its own: no scene to bound
+    if scene == "optimal" or (lc.cell.order is not None and scene in ("auto", "custom")):
+        return []  # an order of its own or the optimiser's: no fixed cycle to bound
     return applicable_scenes(lc) if scene == "auto" else [scene]
 
 

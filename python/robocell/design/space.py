@@ -23,7 +23,7 @@ from typing import Annotated, Any, Literal
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, model_validator
 
 Direction = Literal["+X", "-X", "+Y", "-Y", "+Z", "-Z"]
-SceneName = Literal["one_gripper", "one_gripper_storage", "two_grippers"]
+SceneName = Literal["one_gripper", "one_gripper_storage", "two_grippers", "optimal"]
 Secondary = Literal["footprint_area", "energy", "peak_force", "joint_travel"]
 
 
