@@ -140,7 +140,8 @@ class Design(_Strict):
     equipment: list[EquipmentSpace] = Field(default_factory=list)
     #: Robot models to choose among (zoo names or robot files relative to the cell file).
     robots: list[str] | None = Field(None, min_length=1)
-    #: Service scenes to choose among (each must apply to the cell).
+    #: Service scenes to choose among (each must apply to the cell; `optimal`: the
+    #: service-order optimiser's order for the candidate's layout).
     scenes: list[SceneName] | None = Field(None, min_length=1)
     objective: ObjectiveSpec = Field(default_factory=ObjectiveSpec)
     search: SearchSpec = Field(default_factory=SearchSpec)  # type: ignore[arg-type]
