@@ -44,6 +44,9 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     o.add_argument("--max-seconds", type=float, default=10.0, help="bound of the search (default 10 s)")
     o.add_argument("--json", action="store_true")
     o.set_defaults(func=optimize)
+    from robocell.cli.design import register_cell_action
+
+    register_cell_action(cs)  # `cell design`: the layout design search (robocell.design)
 
 
 def _summary(res: CellResult | LinkedResult) -> list[str]:
