@@ -103,7 +103,10 @@ def test_check_and_scaling_land_on_limits():
     assert "joint 0 segment 2: q = 1.3" in str(v0)
     for mode in ("uniform", "per_segment"):
         f = s.scale_to_limits(0.5, 1.0, mode=mode)
-        assert f.limit_ratio(0.5, 1.0) == pytest.approx(1.0, abs=1e-9)
+        # uniform scaling lands on the binding limit; per segment each segment's duration is
+        # found to 1e-7 of itself
+        assert f.limit_ratio(0.5, 1.0) == pytest.approx(1.0, abs=1e-9 if mode == "uniform" else 1e-6)
+        assert f.limit_ratio(0.5, 1.0) <= 1.0 + 1e-12
         assert not f.check({"qd_max": [0.5] * 3, "qdd_max": [1.0] * 3})
         assert np.allclose(f.knots, POINTS)
     assert s.scale_to_limits(0.5, 1.0, "per_segment").duration <= s.scale_to_limits(0.5, 1.0).duration

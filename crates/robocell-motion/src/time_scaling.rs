@@ -175,6 +175,10 @@ fn scale_per_segment(start: Spline, vmax: &[f64], amax: &[f64]) -> Result<Spline
     Ok(if b.duration() < a.duration() { b } else { a })
 }
 
+/// Relative precision of each segment's least duration in the descent (1e-7 of a
+/// segment of one second is 0.1 µs — far below any drive's cycle).
+const SEGMENT_TOL: f64 = 1e-7;
+
 fn descend(start: Spline, vmax: &[f64], amax: &[f64], order: &[usize]) -> Spline {
     let mut best = start;
     let ok = |s: &SplineSpec| -> Option<Spline> {
@@ -202,7 +206,7 @@ fn descend(start: Spline, vmax: &[f64], amax: &[f64], order: &[usize]) -> Spline
             }
             for _ in 0..60 {
                 let mid = 0.5 * (lo + hi);
-                if mid <= lo || mid >= hi || (hi - lo) <= 1e-11 * hi {
+                if mid <= lo || mid >= hi || (hi - lo) <= SEGMENT_TOL * hi {
                     break;
                 }
                 match ok(&with_duration(&spec, seg, mid)) {

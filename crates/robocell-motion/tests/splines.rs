@@ -229,7 +229,7 @@ proptest! {
         let s = scale_to_limits(&sp, &vm, &am, ScaleMode::PerSegment).unwrap();
         prop_assert!(s.duration() <= u.duration() * (1.0 + 1e-12));
         let r = ratio(&s, &vm, &am);
-        prop_assert!(r <= 1.0 && r > 1.0 - 1e-9, "ratio {}", r);
+        prop_assert!(r <= 1.0 && r > 1.0 - 1e-6, "ratio {}", r); // each segment to 1e-7 of its duration
     }
 
     #[test]
