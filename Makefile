@@ -23,7 +23,7 @@ setup: $(VENV)/.ready
 
 # Build the native extension (release) and install the package into .venv.
 develop: setup
-	$(VENV)/bin/maturin develop --release --quiet
+	$(VENV)/bin/maturin develop --profile develop --quiet
 
 # The main job: plan, verify and time the textbook's two-machine cell; write its report.
 demo: develop

@@ -152,3 +152,89 @@ pub fn k_machine_cell(k: usize, load_s: f64, process_s: f64, unload_s: f64) -> R
     }
     b.build()
 }
+
+/// A token ring of n ≥ 2 stations (the kind of net of the Model Checking Contest's
+/// TokenRing/mutual-exclusion families): station i is idle_i, want_i or crit_i; one
+/// token travels the ring (tok_i). ask_i: idle_i → want_i; enter_i: want_i + tok_i →
+/// crit_i; leave_i: crit_i → idle_i + tok_i; pass_i: tok_i → tok_{i+1} while station i
+/// is idle (a self-loop on idle_i). Live and safe; 3n·2ⁿ⁻¹ reachable markings (the
+/// token's holder i is idle, waiting or critical; each other station idle or waiting).
+/// n + 1 minimal P-semiflows (each station; the token with the critical sections) and
+/// n + 1 minimal T-semiflows (each station's ask-enter-leave; the token's round).
+pub fn token_ring(n: usize) -> Result<Net> {
+    let mut b = NetBuilder::new(format!("token_ring_{n}"));
+    b.describe(format!("{n} stations pass one token around a ring"));
+    for i in 0..n {
+        b.place(&format!("idle{i}"), 1)?;
+        b.place(&format!("want{i}"), 0)?;
+        b.place(&format!("crit{i}"), 0)?;
+        b.place(&format!("tok{i}"), u32::from(i == 0))?;
+    }
+    for i in 0..n {
+        let j = (i + 1) % n;
+        let (idle, want, crit) = (format!("idle{i}"), format!("want{i}"), format!("crit{i}"));
+        let (tok, next) = (format!("tok{i}"), format!("tok{j}"));
+        for t in ["ask", "enter", "leave", "pass"] {
+            b.transition(&format!("{t}{i}"), 1.0)?;
+        }
+        arcs(&mut b, &format!("ask{i}"), &[&idle], &[&want])?;
+        arcs(&mut b, &format!("enter{i}"), &[&want, &tok], &[&crit])?;
+        arcs(&mut b, &format!("leave{i}"), &[&crit], &[&idle, &tok])?;
+        arcs(&mut b, &format!("pass{i}"), &[&tok, &idle], &[&next, &idle])?;
+    }
+    b.build()
+}
+
+/// A ring of n ≥ 2 stages whose transition t_i moves the two tokens of a_i and b_i to
+/// a_{i+1} and b_{i+1}. n reachable markings, but 2ⁿ minimal P-semiflows (one place of
+/// every pair) and a P-invariant basis of n + 1 vectors: the net on which the Farkas
+/// enumeration explodes and the basis does not.
+pub fn pair_ring(n: usize) -> Result<Net> {
+    let mut b = NetBuilder::new(format!("pair_ring_{n}"));
+    b.describe(format!(
+        "{n} stages, two tokens moved together: 2^{n} minimal P-semiflows"
+    ));
+    for i in 0..n {
+        b.place(&format!("a{i}"), u32::from(i == 0))?;
+        b.place(&format!("b{i}"), u32::from(i == 0))?;
+    }
+    for i in 0..n {
+        let j = (i + 1) % n;
+        b.transition(&format!("t{i}"), 1.0)?;
+        arcs(
+            &mut b,
+            &format!("t{i}"),
+            &[&format!("a{i}"), &format!("b{i}")],
+            &[&format!("a{j}"), &format!("b{j}")],
+        )?;
+    }
+    b.build()
+}
+
+/// A ring of n ≥ 2 stages, each a free choice: from c_i the token goes through x_i
+/// (x_in_i, x_out_i) or y_i (y_in_i, y_out_i) to c_{i+1}. 3n reachable markings, 2ⁿ
+/// minimal T-semiflows (one branch per stage) and a T-invariant basis of n + 1 vectors.
+pub fn choice_ring(n: usize) -> Result<Net> {
+    let mut b = NetBuilder::new(format!("choice_ring_{n}"));
+    b.describe(format!(
+        "{n} two-way choices in a ring: 2^{n} minimal T-semiflows"
+    ));
+    for i in 0..n {
+        b.place(&format!("c{i}"), u32::from(i == 0))?;
+        b.place(&format!("x{i}"), 0)?;
+        b.place(&format!("y{i}"), 0)?;
+    }
+    for i in 0..n {
+        let j = (i + 1) % n;
+        let (c, next) = (format!("c{i}"), format!("c{j}"));
+        for branch in ["x", "y"] {
+            let mid = format!("{branch}{i}");
+            let (tin, tout) = (format!("{branch}_in{i}"), format!("{branch}_out{i}"));
+            b.transition(&tin, 1.0)?;
+            b.transition(&tout, 1.0)?;
+            arcs(&mut b, &tin, &[&c], &[&mid])?;
+            arcs(&mut b, &tout, &[&mid], &[&next])?;
+        }
+    }
+    b.build()
+}

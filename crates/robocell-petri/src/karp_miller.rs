@@ -11,6 +11,7 @@
 
 use std::collections::HashMap;
 
+use crate::deadline::Deadline;
 use crate::error::{PetriError, Result};
 use crate::net::Net;
 
@@ -85,6 +86,15 @@ fn fire(net: &Net, m: &[u32], t: usize) -> Vec<u32> {
 
 /// Build the coverability graph, at most `max_nodes` nodes.
 pub fn coverability(net: &Net, max_nodes: usize) -> Result<Coverability> {
+    coverability_within(net, max_nodes, &Deadline::none())
+}
+
+/// [`coverability`] within a deadline (incomplete when it passes first).
+pub fn coverability_within(
+    net: &Net,
+    max_nodes: usize,
+    deadline: &Deadline,
+) -> Result<Coverability> {
     if net.transitions.iter().any(|t| !t.inhibitors.is_empty()) {
         return Err(PetriError::Input(
             "Karp–Miller coverability does not apply to nets with inhibitor arcs".into(),
@@ -110,7 +120,13 @@ pub fn coverability(net: &Net, max_nodes: usize) -> Result<Coverability> {
         v.reverse();
         v
     };
+    let mut work = 0usize;
     'work: while let Some(s) = stack.pop() {
+        work += 1;
+        if deadline.tick(work) {
+            complete = false;
+            break 'work;
+        }
         let cur = markings[s].clone();
         // Ancestors of the new nodes: s and its tree ancestors, root included.
         let path = path_of(&parent, s);

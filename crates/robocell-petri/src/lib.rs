@@ -8,7 +8,9 @@
 #![allow(clippy::needless_range_loop, clippy::type_complexity)]
 
 pub mod classic;
+pub mod deadline;
 pub mod description;
+pub mod dot;
 pub mod error;
 pub mod invariants;
 pub mod isomorphism;
@@ -22,6 +24,7 @@ pub mod report;
 pub mod siphons;
 pub mod timed;
 
+pub use deadline::Deadline;
 pub use error::{PetriError, Result};
 pub use net::{ArcKind, Marking, Net, NetBuilder, Place, Transition};
 pub use reachability::{explore, Limits, Progress, ReachabilityGraph, StopReason, Strategy};

@@ -10,10 +10,13 @@
 //! - bounds per place and safeness (every bound ≤ 1).
 //!
 //! On an incomplete graph the answers that need the whole graph are `None`, bounds
-//! are lower bounds and deadlocks are only those found.
+//! are lower bounds and deadlocks are only those found. Within a [`Deadline`] the
+//! passes (shortest witness paths, then components) stop when it passes; what they
+//! did not compute is `None` (or without a path) and [`Properties::stopped`] says so.
 
 use std::collections::VecDeque;
 
+use crate::deadline::Deadline;
 use crate::net::Net;
 use crate::reachability::ReachabilityGraph;
 
@@ -57,16 +60,28 @@ pub struct Properties {
     pub bounds: Vec<u32>,
     /// All bounds ≤ 1.
     pub safe: bool,
+    /// Why a pass was not finished within the deadline (`None`: everything computed).
+    pub stopped: Option<String>,
 }
 
 /// Breadth-first parents from state 0: (parent state, transition) per state.
 pub fn bfs_parents(g: &ReachabilityGraph) -> Vec<(u32, u16)> {
+    bfs_parents_within(g, &Deadline::none()).unwrap_or_default()
+}
+
+/// [`bfs_parents`] within a deadline (`None` when it passed).
+pub fn bfs_parents_within(g: &ReachabilityGraph, deadline: &Deadline) -> Option<Vec<(u32, u16)>> {
     let n = g.num_states();
     let mut parent = vec![(u32::MAX, u16::MAX); n];
     let mut q = VecDeque::new();
     parent[0] = (0, u16::MAX);
     q.push_back(0usize);
+    let mut work = 0usize;
     while let Some(s) = q.pop_front() {
+        work += 1;
+        if deadline.tick(work) {
+            return None;
+        }
         for (t, j) in g.successors(s) {
             if parent[j].0 == u32::MAX {
                 parent[j] = (s as u32, t as u16);
@@ -74,7 +89,7 @@ pub fn bfs_parents(g: &ReachabilityGraph) -> Vec<(u32, u16)> {
             }
         }
     }
-    parent
+    Some(parent)
 }
 
 /// Shortest firing sequence from μ0 to state `target` given BFS parents.
@@ -96,7 +111,13 @@ pub fn path_to(parent: &[(u32, u16)], target: usize) -> Vec<usize> {
 /// Strongly connected components (Tarjan, iterative): component number per state.
 /// Components are numbered in reverse topological order (sinks first).
 pub fn sccs(g: &ReachabilityGraph) -> (Vec<u32>, usize) {
+    sccs_within(g, &Deadline::none()).unwrap_or_default()
+}
+
+/// [`sccs`] within a deadline (`None` when it passed).
+pub fn sccs_within(g: &ReachabilityGraph, deadline: &Deadline) -> Option<(Vec<u32>, usize)> {
     let n = g.num_states();
+    let mut work = 0usize;
     const UNSEEN: u32 = u32::MAX;
     let mut index = vec![UNSEEN; n];
     let mut low = vec![0u32; n];
@@ -112,6 +133,10 @@ pub fn sccs(g: &ReachabilityGraph) -> (Vec<u32>, usize) {
         }
         call.push((root as u32, 0));
         while let Some(&mut (v, ref mut k)) = call.last_mut() {
+            work += 1;
+            if deadline.tick(work) {
+                return None;
+            }
             let v = v as usize;
             if *k == 0 {
                 index[v] = counter;
@@ -147,39 +172,34 @@ pub fn sccs(g: &ReachabilityGraph) -> (Vec<u32>, usize) {
             }
         }
     }
-    (comp, ncomp)
+    Some((comp, ncomp))
 }
 
 /// Compute the properties; `max_witnesses` bounds the deadlock witnesses returned.
 pub fn properties(net: &Net, g: &ReachabilityGraph, max_witnesses: usize) -> Properties {
+    properties_within(net, g, max_witnesses, &Deadline::none())
+}
+
+/// Liveness, reversibility and home markings from the components (Tarjan); `None`
+/// answers where the graph is incomplete.
+struct Components {
+    sccs: usize,
+    terminal: usize,
+    live_transitions: Option<Vec<bool>>,
+    reversible: Option<bool>,
+    home_markings_exist: Option<bool>,
+}
+
+fn components(
+    g: &ReachabilityGraph,
+    nt: usize,
+    expanded: &[bool],
+    deadline: &Deadline,
+) -> Option<Components> {
     let n = g.num_states();
-    let nt = net.transitions.len();
-    let expanded = g.expanded_mask();
-    let dead_states: Vec<usize> = (0..n)
-        .filter(|&i| expanded[i] && g.out_degree(i) == 0)
-        .collect();
-    let parent = bfs_parents(g);
-    let deadlocks = dead_states
-        .iter()
-        .take(max_witnesses)
-        .map(|&s| Deadlock {
-            state: s,
-            marking: g.marking(s),
-            path: path_to(&parent, s),
-        })
-        .collect();
-    drop(parent);
-    let mut fired = vec![false; nt];
-    for i in 0..n {
-        for (t, _) in g.successors(i) {
-            fired[t] = true;
-        }
-    }
-    let dead_transitions: Vec<usize> = (0..nt).filter(|&t| !fired[t]).collect();
-    let (comp, ncomp) = sccs(g);
+    let (comp, ncomp) = sccs_within(g, deadline)?;
     // Terminal components: no edge leaves them.
     let mut terminal = vec![true; ncomp];
-    let mut has_label: Vec<Vec<bool>> = Vec::new();
     for i in 0..n {
         for (_, j) in g.successors(i) {
             if comp[i] != comp[j] {
@@ -195,7 +215,7 @@ pub fn properties(net: &Net, g: &ReachabilityGraph, max_witnesses: usize) -> Pro
     for (k, &c) in term_ids.iter().enumerate() {
         slot[c] = k;
     }
-    has_label.resize(term_ids.len(), vec![false; nt]);
+    let mut has_label: Vec<Vec<bool>> = vec![vec![false; nt]; term_ids.len()];
     for i in 0..n {
         let c = comp[i] as usize;
         if slot[c] != usize::MAX {
@@ -205,10 +225,65 @@ pub fn properties(net: &Net, g: &ReachabilityGraph, max_witnesses: usize) -> Pro
         }
     }
     let complete = g.complete;
-    let live_transitions: Option<Vec<bool>> =
-        complete.then(|| (0..nt).map(|t| has_label.iter().all(|h| h[t])).collect());
+    Some(Components {
+        sccs: ncomp,
+        terminal: term_ids.len(),
+        live_transitions: complete
+            .then(|| (0..nt).map(|t| has_label.iter().all(|h| h[t])).collect()),
+        reversible: complete.then_some(ncomp == 1),
+        home_markings_exist: complete.then_some(term_ids.len() == 1),
+    })
+}
+
+/// [`properties`] within a deadline: witnesses lose their paths, liveness,
+/// reversibility and home markings become `None` when it passes first.
+pub fn properties_within(
+    net: &Net,
+    g: &ReachabilityGraph,
+    max_witnesses: usize,
+    deadline: &Deadline,
+) -> Properties {
+    let n = g.num_states();
+    let nt = net.transitions.len();
+    let expanded = g.expanded_mask();
+    let dead_states: Vec<usize> = (0..n)
+        .filter(|&i| expanded[i] && g.out_degree(i) == 0)
+        .collect();
+    let mut stopped = None;
+    let parent = bfs_parents_within(g, deadline);
+    if parent.is_none() {
+        stopped = Some(format!(
+            "deadlock witness paths not computed: {}",
+            deadline.reason()
+        ));
+    }
+    let deadlocks = dead_states
+        .iter()
+        .take(max_witnesses)
+        .map(|&s| Deadlock {
+            state: s,
+            marking: g.marking(s),
+            path: parent.as_ref().map(|p| path_to(p, s)).unwrap_or_default(),
+        })
+        .collect();
+    drop(parent);
+    let mut fired = vec![false; nt];
+    for i in 0..n {
+        for (t, _) in g.successors(i) {
+            fired[t] = true;
+        }
+    }
+    let dead_transitions: Vec<usize> = (0..nt).filter(|&t| !fired[t]).collect();
+    let comps = components(g, nt, &expanded, deadline);
+    if comps.is_none() {
+        stopped = Some(format!(
+            "liveness, reversibility and home markings not computed: {}",
+            deadline.reason()
+        ));
+    }
+    let live_transitions = comps.as_ref().and_then(|c| c.live_transitions.clone());
     let live = live_transitions.as_ref().map(|v| v.iter().all(|&x| x));
-    let reversible = complete.then_some(ncomp == 1);
+    let reversible = comps.as_ref().and_then(|c| c.reversible);
     let bounds = g.max_tokens.clone();
     let safe = bounds.iter().all(|&b| b <= 1);
     Properties {
@@ -220,10 +295,11 @@ pub fn properties(net: &Net, g: &ReachabilityGraph, max_witnesses: usize) -> Pro
         live_transitions,
         reversible,
         home_marking: reversible,
-        home_markings_exist: complete.then_some(term_ids.len() == 1),
-        sccs: ncomp,
-        terminal_sccs: term_ids.len(),
+        home_markings_exist: comps.as_ref().and_then(|c| c.home_markings_exist),
+        sccs: comps.as_ref().map_or(0, |c| c.sccs),
+        terminal_sccs: comps.as_ref().map_or(0, |c| c.terminal),
         bounds,
         safe,
+        stopped,
     }
 }

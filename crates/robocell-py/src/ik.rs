@@ -313,9 +313,10 @@ fn ik_analytic(robot: &PyRobot, target: PyReadonlyArray2<'_, f64>) -> PyResult<S
     json(&ik::ikine_a(&robot.inner, &t).map_err(errors::core)?)
 }
 
-/// The textbook's §8.3 method (JSON result).
+/// The textbook's §8.3 method (JSON result); `step` "backtracking" or "fixed",
+/// `difference` "forward" or "central".
 #[pyfunction]
-#[pyo3(signature = (robot, target, q0, *, h=vec![0.5], dq=vec![1e-7], delta=vec![1e-10], w1=vec![10.0], w2=vec![10.0], max_iterations=20000))]
+#[pyo3(signature = (robot, target, q0, *, h=vec![0.5], dq=vec![1e-7], delta=vec![1e-10], w1=vec![10.0], w2=vec![10.0], max_iterations=20000, step="backtracking", difference="forward", tolerance=1e-6))]
 #[allow(clippy::too_many_arguments)]
 fn ik_penalty(
     py: Python<'_>,
@@ -328,8 +329,29 @@ fn ik_penalty(
     w1: Vec<f64>,
     w2: Vec<f64>,
     max_iterations: usize,
+    step: &str,
+    difference: &str,
+    tolerance: f64,
 ) -> PyResult<String> {
     let t = pose_from(&target, "T")?;
+    let step = match step {
+        "backtracking" => ik::Step::Backtracking,
+        "fixed" => ik::Step::Fixed,
+        other => {
+            return Err(errors::input(format!(
+                "step = `{other}`: expected \"backtracking\" or \"fixed\""
+            )))
+        }
+    };
+    let difference = match difference {
+        "forward" => ik::Difference::Forward,
+        "central" => ik::Difference::Central,
+        other => {
+            return Err(errors::input(format!(
+                "difference = `{other}`: expected \"forward\" or \"central\""
+            )))
+        }
+    };
     let opts = ik::PenaltyOptions {
         h,
         dq,
@@ -337,6 +359,9 @@ fn ik_penalty(
         w1,
         w2,
         max_iterations,
+        step,
+        difference,
+        tolerance,
     };
     let r = robot.inner.clone();
     let res = py

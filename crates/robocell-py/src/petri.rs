@@ -93,7 +93,7 @@ fn run_explore(
     net: &Net,
     lim: &Limits,
     progress: Option<&Bound<'_, PyAny>>,
-    analyze: bool,
+    analyze: Option<&petri::report::AnalysisOptions>,
 ) -> PyResult<(ReachabilityGraph, Option<serde_json::Value>)> {
     let mut py_err: Option<PyErr> = None;
     let mut cb = |p: &petri::Progress| -> bool {
@@ -121,8 +121,12 @@ fn run_explore(
         }
         true
     };
-    let out = if analyze {
-        petri::report::analyze(net, lim, &mut cb).map(|(g, v)| (g, Some(v)))
+    let out = if let Some(opts) = analyze {
+        let opts = petri::report::AnalysisOptions {
+            limits: *lim,
+            ..*opts
+        };
+        petri::report::analyze_with(net, &opts, &mut cb).map(|(g, v)| (g, Some(v)))
     } else {
         petri::explore(net, lim, &mut cb).map(|g| (g, None))
     };
@@ -130,6 +134,39 @@ fn run_explore(
         return Err(e);
     }
     out.map_err(to_py)
+}
+
+/// The Farkas enumeration for Python: the semiflows, or `LimitError` saying which bound
+/// stopped it.
+fn semiflows_py(
+    a: &[Vec<i64>],
+    max_rows: usize,
+    max_seconds: Option<f64>,
+    kind: &str,
+) -> PyResult<Vec<Vec<i64>>> {
+    use petri::invariants::{semiflows_within, SemiflowLimits, Semiflows};
+    if max_rows == 0 {
+        return Err(errors::input("max_rows must be ≥ 1"));
+    }
+    if let Some(s) = max_seconds {
+        if !(s.is_finite() && s > 0.0) {
+            return Err(errors::input(format!("max_seconds = {s} must be > 0")));
+        }
+    }
+    let limits = SemiflowLimits {
+        max_rows,
+        deadline: petri::Deadline::after(max_seconds),
+    };
+    match semiflows_within(a, &limits).map_err(to_py)? {
+        Semiflows::Complete(v) => Ok(v),
+        Semiflows::Incomplete(why) => Err(errors::raise(
+            errors::Kind::Limit,
+            format!(
+                "incomplete: the minimal {kind}-semiflows were not all found: {why} \
+                 (raise max_rows/max_seconds; the invariant basis is always cheap)"
+            ),
+        )),
+    }
 }
 
 #[pymethods]
@@ -159,7 +196,8 @@ impl PetriNet {
     }
 
     /// A classic net: "philosophers" (n), "mutex" (n), "buffer" (n = capacity),
-    /// "cell" (n machines; load/process/unload delays).
+    /// "cell" (n machines; load/process/unload delays), "token_ring", "pair_ring",
+    /// "choice_ring" (n ≥ 2 stages).
     #[staticmethod]
     #[pyo3(signature = (kind, n, load_s = 1.0, process_s = 5.0, unload_s = 1.0))]
     fn classic(
@@ -175,6 +213,10 @@ impl PetriNet {
             "mutex" if n >= 1 => c::mutex(n),
             "buffer" if n >= 1 => c::bounded_buffer(u32::try_from(n).unwrap_or(u32::MAX)),
             "cell" if n >= 1 => c::k_machine_cell(n, load_s, process_s, unload_s),
+            // Scalable nets of docs/performance.md (token ring; Farkas-hard rings).
+            "token_ring" if n >= 2 => c::token_ring(n),
+            "pair_ring" if n >= 2 => c::pair_ring(n),
+            "choice_ring" if n >= 2 => c::choice_ring(n),
             _ => {
                 return Err(errors::input(format!(
                     "unknown classic net `{kind}` with n = {n}; expected philosophers (n ≥ 2), \
@@ -194,6 +236,11 @@ impl PetriNet {
     /// The net as PNML text.
     fn to_pnml(&self) -> String {
         petri::pnml::write(&self.net)
+    }
+
+    /// The net as Graphviz DOT text (read and inhibitor arcs, capacities included).
+    fn to_dot(&self) -> String {
+        petri::dot::net_to_dot(&self.net)
     }
 
     /// Name of the net.
@@ -251,16 +298,17 @@ impl PetriNet {
         threads: usize,
     ) -> PyResult<PetriGraph> {
         let lim = limits(max_states, max_seconds, max_bytes, strategy, threads)?;
-        let (g, _) = run_explore(py, &self.net, &lim, progress.as_ref(), false)?;
+        let (g, _) = run_explore(py, &self.net, &lim, progress.as_ref(), None)?;
         Ok(PetriGraph {
             net: self.net.clone(),
             graph: Arc::new(g),
         })
     }
 
-    /// Reachability graph plus the full analysis report (JSON text).
-    #[pyo3(signature = (max_states = 10_000_000, max_seconds = None, max_bytes = None, strategy = "bfs", progress = None, threads = 1))]
-    #[allow(clippy::too_many_arguments)] // the Python keyword arguments of the explorer's bounds
+    /// Reachability graph plus the full analysis report (JSON text); every phase within
+    /// `max_seconds`, the minimal semiflows only with `semiflows`.
+    #[pyo3(signature = (max_states = 10_000_000, max_seconds = None, max_bytes = None, strategy = "bfs", progress = None, threads = 1, semiflows = false, max_semiflow_rows = 100_000))]
+    #[allow(clippy::too_many_arguments)] // the Python keyword arguments of the analysis' bounds
     fn analyze(
         &self,
         py: Python<'_>,
@@ -270,9 +318,20 @@ impl PetriNet {
         strategy: &str,
         progress: Option<Bound<'_, PyAny>>,
         threads: usize,
+        semiflows: bool,
+        max_semiflow_rows: usize,
     ) -> PyResult<(PetriGraph, String)> {
         let lim = limits(max_states, max_seconds, max_bytes, strategy, threads)?;
-        let (g, v) = run_explore(py, &self.net, &lim, progress.as_ref(), true)?;
+        if max_semiflow_rows == 0 {
+            return Err(errors::input("max_semiflow_rows must be ≥ 1"));
+        }
+        let opts = petri::report::AnalysisOptions {
+            limits: lim,
+            semiflows,
+            max_semiflow_rows,
+            ..Default::default()
+        };
+        let (g, v) = run_explore(py, &self.net, &lim, progress.as_ref(), Some(&opts))?;
         Ok((
             PetriGraph {
                 net: self.net.clone(),
@@ -282,14 +341,19 @@ impl PetriNet {
         ))
     }
 
-    /// Minimal-support P-semiflows (one coefficient per place).
-    fn p_invariants(&self) -> PyResult<Vec<Vec<i64>>> {
-        petri::invariants::p_invariants(&self.net).map_err(to_py)
+    /// Minimal-support P-semiflows (one coefficient per place), within a row limit of
+    /// the Farkas table and a time budget (`LimitError` when either is reached).
+    #[pyo3(signature = (max_rows = 200_000, max_seconds = None))]
+    fn p_invariants(&self, max_rows: usize, max_seconds: Option<f64>) -> PyResult<Vec<Vec<i64>>> {
+        let a = petri::invariants::place_transition_incidence(&self.net);
+        semiflows_py(&a, max_rows, max_seconds, "P")
     }
 
-    /// Minimal-support T-semiflows (one coefficient per transition).
-    fn t_invariants(&self) -> PyResult<Vec<Vec<i64>>> {
-        petri::invariants::t_invariants(&self.net).map_err(to_py)
+    /// Minimal-support T-semiflows (one coefficient per transition), bounded as
+    /// `p_invariants`.
+    #[pyo3(signature = (max_rows = 200_000, max_seconds = None))]
+    fn t_invariants(&self, max_rows: usize, max_seconds: Option<f64>) -> PyResult<Vec<Vec<i64>>> {
+        semiflows_py(&self.net.incidence_matrix(), max_rows, max_seconds, "T")
     }
 
     /// Integer basis of all P-invariants (signs allowed).

@@ -969,37 +969,50 @@ class Verification:
             "analysis": analysis,
         }
         if self.cell_net is not None:
-            cn = self.cell_net
-            out["places"] = [
-                {
-                    "id": p.id,
-                    "name": p.name,
-                    "description": p.description,
-                    "tokens": p.tokens,
-                    "module": cn.places[p.id].module if p.id in cn.places else None,
-                }
-                for p in cn.net.places
-            ]
-            ts = cn.net.transitions
-            out["transitions"] = [
-                {
-                    "id": t.id,
-                    "name": t.name,
-                    "description": t.description,
-                    "delay": t.delay,
-                    "inputs": t.inputs,
-                    "outputs": t.outputs,
-                    "step": cn.step_of.get(t.id),
-                }
-                for t in ts
-            ]
-            out["arcs"] = [
-                {"source": p, "target": t.id, "weight": w} for t in ts for p, w in t.inputs.items()
-            ]
-            out["arcs"] += [
-                {"source": t.id, "target": p, "weight": w} for t in ts for p, w in t.outputs.items()
-            ]
+            out.update(net_export(self.cell_net))
         return out
+
+
+def net_export(cn: CellNet) -> dict[str, Any]:
+    """The verified net, whole, for result.json and the report: ``places`` (with their
+    capacity), ``transitions`` (inputs, outputs, reads, inhibitors), ``arcs`` (source,
+    target, weight, kind: normal, read or inhibitor) and ``net`` (the description that
+    :meth:`Net.from_dict` reads back). Everything the analysis saw is here, so a drawing,
+    an incidence matrix or a re-import shows the net that was verified."""
+    ts = cn.net.transitions
+    places = []
+    for p in cn.net.places:
+        d: dict[str, Any] = {
+            "id": p.id,
+            "name": p.name,
+            "description": p.description,
+            "tokens": p.tokens,
+            "module": cn.places[p.id].module if p.id in cn.places else None,
+        }
+        if p.capacity is not None:
+            d["capacity"] = p.capacity
+        places.append(d)
+    transitions = [
+        {
+            "id": t.id,
+            "name": t.name,
+            "description": t.description,
+            "delay": t.delay,
+            "inputs": t.inputs,
+            "outputs": t.outputs,
+            "reads": t.reads,
+            "inhibitors": t.inhibitors,
+            "step": cn.step_of.get(t.id),
+        }
+        for t in ts
+    ]
+    arcs = [{"source": p, "target": t.id, "weight": w, "kind": "normal"} for t in ts for p, w in t.inputs.items()]
+    arcs += [{"source": t.id, "target": p, "weight": w, "kind": "normal"} for t in ts for p, w in t.outputs.items()]
+    arcs += [{"source": p, "target": t.id, "weight": w, "kind": "read"} for t in ts for p, w in t.reads.items()]
+    arcs += [
+        {"source": p, "target": t.id, "weight": w, "kind": "inhibitor"} for t in ts for p, w in t.inhibitors.items()
+    ]
+    return {"places": places, "transitions": transitions, "arcs": arcs, "net": cn.net.to_dict()}
 
 
 def _explain(cn: CellNet, marking: np.ndarray) -> str:

@@ -94,7 +94,8 @@ def write_report(
     force: bool = False,
     progress: Callable[[str], None] | None = None,
 ) -> Path:
-    """Write ``out_dir/index.html`` and ``out_dir/result.json``; return the page's path.
+    """Write ``out_dir/index.html``, ``out_dir/result.json`` and the verified net as
+    ``net.pnml`` and ``net.dot``; return the page's path.
 
     ``result`` is the planner's result dict (SI units; schema in ``docs/cell.md``).
     ``out_dir`` is created if missing; an existing non-empty ``out_dir`` is refused with
@@ -125,11 +126,26 @@ def write_report(
     (out / "result.json").write_text(
         json.dumps(_jsonable(result), indent=2, ensure_ascii=False) + "\n", encoding="utf-8"
     )
+    _write_net(result, out, say)
     page = render_html(result, progress=say)
     index = out / "index.html"
     index.write_text(page, encoding="utf-8")
     say(f"report: {index}")
     return index
+
+
+def _write_net(result: Mapping[str, Any], out: Path, say: Callable[[str], None]) -> None:
+    """The verified net as ``net.pnml`` and ``net.dot`` beside result.json (read and
+    inhibitor arcs and capacities included), when the result carries it."""
+    desc = _dict(_dict(result.get("petri")).get("net"))
+    if not desc:
+        return
+    from robocell.petri import Net
+
+    say("report: net.pnml, net.dot")
+    net = Net.from_dict(desc, "result.json: petri.net")
+    (out / "net.pnml").write_text(net.to_pnml(), encoding="utf-8")
+    (out / "net.dot").write_text(net.to_dot(), encoding="utf-8")
 
 
 def render_html(result: Mapping[str, Any], progress: Callable[[str], None] | None = None) -> str:
@@ -790,15 +806,21 @@ def _verdict(analysis: Mapping[str, Any], key: str, petri: Mapping[str, Any] | N
 def _incidence(
     places: Sequence[Mapping[str, Any]], transitions: Sequence[Mapping[str, Any]], arcs: Sequence[Any]
 ) -> str:
-    """The incidence matrix C = H − F (places × transitions), with F and H entries shown."""
+    """The incidence matrix C = H − F (places × transitions), with F and H entries shown;
+    read arcs (``r w``: needs w tokens, takes none) and inhibitor arcs (``i w``: needs
+    fewer than w) change no token count, so they are shown beside C, not in it."""
     pid = [str(p.get("id")) for p in places]
     tid = [str(t.get("id")) for t in transitions]
     f: dict[tuple[str, str], int] = {}
     h: dict[tuple[str, str], int] = {}
+    tests: dict[tuple[str, str], str] = {}
     for a in (_dict(x) for x in arcs):
-        if str(a.get("kind") or "normal") != "normal":
-            continue
         s, t, w = str(a.get("source")), str(a.get("target")), int(a.get("weight") or 1)
+        kind = str(a.get("kind") or "normal")
+        if kind != "normal":
+            mark = f"{'r' if kind == 'read' else 'i'} {w}"
+            tests[(s, t)] = f"{tests[(s, t)]}, {mark}" if (s, t) in tests else mark
+            continue
         if s in pid and t in tid:
             f[(s, t)] = f.get((s, t), 0) + w
         elif s in tid and t in pid:
@@ -810,11 +832,15 @@ def _incidence(
             fi, hi = f.get((p, t), 0), h.get((p, t), 0)
             c = hi - fi
             cell = "" if not fi and not hi else (f"{c:+d}" if not (fi and hi) else f"{c:+d} ({hi}−{fi})")
+            if (p, t) in tests:
+                cell = f"{cell} [{tests[(p, t)]}]" if cell else f"[{tests[(p, t)]}]"
             row.append(cell)
         rows.append(row)
     return (
         "<h3>Incidence matrix C = H − F</h3><p>Rows are places, columns transitions; "
-        "−w: the transition takes w tokens from the place, +w: puts w tokens in it.</p>"
+        "−w: the transition takes w tokens from the place, +w: puts w tokens in it; "
+        "[r w]: a read arc (needs w tokens, takes none), [i w]: an inhibitor arc (needs "
+        "fewer than w tokens).</p>"
         + _table(["", *(_e(t) for t in tid)], rows, numeric=[False] + [True] * len(tid))
     )
 

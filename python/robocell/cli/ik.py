@@ -109,9 +109,11 @@ def run(args: argparse.Namespace) -> int:
             "q": out_q(robot, r.q, args),
             "iterations": r.iterations,
             "criterion": r.criterion,
+            "position_residual_m": r.position_residual,
             "converged": r.converged,
+            "reason": r.reason,
         }
-        ok = ok or bool(r.converged and r.criterion < 1e-10)
+        ok = ok or bool(r.converged)
     if args.json:
         print_json(record)
     else:
@@ -136,10 +138,10 @@ def run(args: argparse.Namespace) -> int:
                 )
         if "penalty" in record:
             r = record["penalty"]
-            state = "converged" if r["converged"] else "iteration limit"
+            state = "converged" if r["converged"] else "not converged"
             print(
-                f"ikine_penalty (§8.3): {state} after {r['iterations']} iterations, "
-                f"R = {r['criterion']:.3e}, q = {_fmt(r['q'])}"
+                f"ikine_penalty (§8.3): {state} ({r['reason']}) after {r['iterations']} iterations, "
+                f"R = {r['criterion']:.3e}, position residual {r['position_residual_m']:.1e} m, q = {_fmt(r['q'])}"
             )
     return 0 if ok else 1
 

@@ -30,6 +30,19 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         "--threads", type=int, default=1, metavar="K", help="BFS worker threads (0: one per core; same graph)"
     )
     a.add_argument("--progress", action="store_true", help="show progress on stderr during long runs")
+    a.add_argument(
+        "--semiflows",
+        action="store_true",
+        help="also enumerate the minimal P-/T-semiflows (Farkas; exponential in general — the bases are always given)",
+    )
+    a.add_argument(
+        "--max-semiflows",
+        type=int,
+        default=100_000,
+        metavar="N",
+        help="row limit of the Farkas table (default 100000); beyond it the semiflows are 'incomplete'",
+    )
+    a.add_argument("--out", metavar="FILE", help="write the whole JSON report to FILE (the terminal shows a summary)")
     a.set_defaults(func=analyze)
 
     s = ps.add_parser("simulate", help="token game (--fire) or timed run (--timed)")
@@ -64,12 +77,92 @@ def _progress(d: dict[str, float]) -> bool:
     return True
 
 
+# Terminal lines longer than this are summarised; --json / --out have everything.
+WIDTH = 200
+# Invariants (or witnesses) listed on the terminal; the rest are counted.
+SHOWN = 10
+
+
+def _clip(text: str, what: str = "") -> str:
+    """``text`` cut to :data:`WIDTH` characters with the number left out."""
+    if len(text) <= WIDTH:
+        return text
+    more = f" … ({len(text) - WIDTH + 40:,} more characters{what}; all in --json/--out)"
+    return text[: WIDTH - 40] + more
+
+
+def _bounds_line(r: dict[str, Any]) -> str:
+    bd = r["bounds"]
+    every = ", ".join(f"{k}≤{'ω' if bd[k] is None else bd[k]}" for k in r["places"])
+    if len(every) <= WIDTH:
+        return every
+    finite = [v for v in bd.values() if v is not None]
+    omega = len(bd) - len(finite)
+    top = max(finite, default=0)
+    return (
+        f"{len(bd)} places, largest bound {top}"
+        + (f", {omega} unbounded (ω)" if omega else "")
+        + " (per place in --json/--out)"
+    )
+
+
+def _print_invariants(r: dict[str, Any]) -> None:
+    for kind, label, order in (
+        ("p_invariant_basis", "P-invariant basis", r["places"]),
+        ("t_invariant_basis", "T-invariant basis", r["transitions"]),
+        ("p_invariants", "P-semiflows (minimal)", r["places"]),
+        ("t_invariants", "T-semiflows (minimal)", r["transitions"]),
+    ):
+        inv = r[kind]
+        if inv is None:
+            continue
+        if isinstance(inv, dict):
+            print(f"{label}: {'incomplete: ' + inv['incomplete'] if 'incomplete' in inv else inv['error']}")
+            continue
+        print(f"{label}: {len(inv)}")
+        for y in inv[:SHOWN]:
+            print("  " + _clip(" + ".join(k if y[k] == 1 else f"{y[k]}·{k}" for k in order if k in y)))
+        if len(inv) > SHOWN:
+            print(f"  … {len(inv) - SHOWN} more (all in --json/--out)")
+    if r["p_invariants"] is None:
+        print("minimal semiflows: not computed (--semiflows)")
+
+
+def _print_report(r: dict[str, Any]) -> None:
+    yes = {True: "yes", False: "no", None: "unknown (graph incomplete)"}
+    print(f"net {r['net']}: {len(r['places'])} places, {len(r['transitions'])} transitions")
+    done = "complete" if r["complete"] else f"INCOMPLETE (stopped by {r['stopped_by']})"
+    print(f"reachability graph: {r['states']} states, {r['edges']} edges, {done}, {r['seconds']:.3f} s")
+    print(f"bounded: {yes[r['bounded']]}   safe: {yes[r['safe']]}   bounds: {_bounds_line(r)}")
+    for w in r["unbounded_witnesses"][:SHOWN]:
+        prefix = " ".join(w["prefix"]) or "(nothing)"
+        print(_clip(f"  {w['place']} unbounded: fire {prefix}, then repeat {' '.join(w['pump'])}"))
+    d = r["deadlocks"]
+    print(f"deadlocks: {d['count']}" + ("" if r["complete"] else " found so far (graph incomplete)"))
+    for wit in d["witnesses"][:3]:
+        seq = wit["sequence"]
+        print(_clip(f"  {tuple(wit['marking'])}", " of the marking"))
+        print(_clip(f"    after {len(seq)} firings: {' '.join(seq) or '(μ0)'}", " of the sequence"))
+        if wit.get("empty_siphon"):
+            print(_clip(f"    empty siphon (never marked again): {', '.join(wit['empty_siphon'])}"))
+    if len(d["witnesses"]) > 3:
+        print(f"  … {len(d['witnesses']) - 3} more witnesses (all in --json/--out)")
+    print(_clip(f"dead transitions: {', '.join(r['dead_transitions']) or 'none'}"))
+    live, rev, home = yes[r["live"]], yes[r["reversible"]], yes[r["home_marking"]]
+    print(f"live: {live}   reversible: {rev}   μ0 home marking: {home}")
+    _print_invariants(r)
+    for msg in r["incomplete"]:
+        print(f"incomplete: {msg}")
+
+
 def analyze(args: argparse.Namespace) -> int:
     net = Net.load(args.net)
     if args.max_states < 1:
         raise InputError("--max-states must be ≥ 1")
     if args.threads < 0:
         raise InputError("--threads must be ≥ 0 (0: one per core)")
+    if args.max_semiflows < 1:
+        raise InputError("--max-semiflows must be ≥ 1")
     kw: dict[str, Any] = dict(
         max_states=args.max_states,
         max_seconds=args.max_seconds,
@@ -78,7 +171,7 @@ def analyze(args: argparse.Namespace) -> int:
         progress=_progress if args.progress else None,
         threads=args.threads,
     )
-    res = net.analyze(**kw)
+    res = net.analyze(**kw, semiflows=args.semiflows, max_semiflow_rows=args.max_semiflows)
     if args.progress:
         print(file=sys.stderr)
     if args.dot or args.graph_json or args.table:
@@ -94,39 +187,17 @@ def analyze(args: argparse.Namespace) -> int:
             with open(args.graph_json, "w", encoding="utf-8") as f:
                 json.dump(g.to_json(), f)
     r = res.report
+    if args.out:
+        with open(args.out, "w", encoding="utf-8") as f:
+            json.dump(r, f, indent=2, ensure_ascii=False)
+            f.write("\n")
     if args.json:
         json.dump(r, sys.stdout, indent=2, ensure_ascii=False)
         sys.stdout.write("\n")
         return 0
-    yes = {True: "yes", False: "no", None: "unknown (graph incomplete)"}
-    print(f"net {r['net']}: {len(r['places'])} places, {len(r['transitions'])} transitions")
-    done = "complete" if r["complete"] else f"INCOMPLETE (stopped by {r['stopped_by']})"
-    print(f"reachability graph: {r['states']} states, {r['edges']} edges, {done}, {r['seconds']:.3f} s")
-    bd = r["bounds"]
-    bounds = ", ".join(f"{k}≤{'ω' if bd[k] is None else bd[k]}" for k in r["places"])
-    print(f"bounded: {yes[r['bounded']]}   safe: {yes[r['safe']]}   bounds: {bounds}")
-    for w in r["unbounded_witnesses"]:
-        prefix = " ".join(w["prefix"]) or "(nothing)"
-        print(f"  {w['place']} unbounded: fire {prefix}, then repeat {' '.join(w['pump'])}")
-    d = r["deadlocks"]
-    print(f"deadlocks: {d['count']}" + ("" if r["complete"] else " found so far (graph incomplete)"))
-    for wit in d["witnesses"]:
-        print(f"  {tuple(wit['marking'])} after {' '.join(wit['sequence']) or '(μ0)'}")
-        if wit.get("empty_siphon"):
-            print(f"    empty siphon (never marked again): {', '.join(wit['empty_siphon'])}")
-    print(f"dead transitions: {', '.join(r['dead_transitions']) or 'none'}")
-    live, rev, home = yes[r["live"]], yes[r["reversible"]], yes[r["home_marking"]]
-    print(f"live: {live}   reversible: {rev}   μ0 home marking: {home}")
-    for kind in ("p_invariants", "t_invariants"):
-        inv = r[kind]
-        label = "P-invariants" if kind == "p_invariants" else "T-invariants"
-        if isinstance(inv, dict):
-            print(f"{label}: {inv['error']}")
-            continue
-        print(f"{label}: {len(inv)}")
-        order = r["places"] if kind == "p_invariants" else r["transitions"]
-        for y in inv:
-            print("  " + " + ".join(k if y[k] == 1 else f"{y[k]}·{k}" for k in order if k in y))
+    _print_report(r)
+    if args.out:
+        print(f"whole report: {args.out}")
     return 0
 
 

@@ -229,12 +229,22 @@ class IKMethods:
         w1: float | ArrayLike = 10.0,
         w2: float | ArrayLike = 10.0,
         max_iterations: int = 20000,
+        step: str = "backtracking",
+        difference: str = "forward",
+        tolerance: float = 1e-6,
     ) -> PenaltyResult:
-        """The §8.3 method exactly: criterion R over a12, a13, a14, a23, a24, a34,
-        penalties F1 = W1 (q_min − q) / F2 = W2 (q − q_max) outside the limits, Z = R + ΣF,
-        simultaneous gradient steps q_i ← q_i − h_i (Z(q + Δq_i e_i) − Z(q)) / Δq_i, stop
-        at |Δq_i| ≤ δ_i or ``max_iterations``, answer 0.5 (q^{m+1} + q^m). Scalars apply
-        to every joint."""
+        """The §8.3 method: criterion R over a12, a13, a14, a23, a24, a34, penalties
+        F1 = W1 (q_min − q) / F2 = W2 (q − q_max) outside the limits, Z = R + ΣF,
+        simultaneous gradient steps q_i ← q_i − h_i ∂Z/∂q_i, stop at |Δq_i| ≤ δ_i or
+        ``max_iterations``. Scalars apply to every joint.
+
+        ``step``: ``"backtracking"`` (default) scales the textbook's step by α ≤ 1 until
+        Z decreases enough (Armijo), which removes the 2-cycle a fixed h falls into when
+        h·λmax(∇²Z) > 2; ``"fixed"`` is the textbook's literal step with its answer
+        0.5 (q^{m+1} + q^m). ``difference``: ``"forward"`` (the textbook's
+        (Z(q + Δq_i e_i) − Z(q)) / Δq_i) or ``"central"`` (error O(Δq²)). ``converged``
+        only when the search stopped by its own test and √R ≤ ``tolerance``
+        (docs/ik.md)."""
 
         def vec(x: Any) -> list[float]:
             return [float(v) for v in np.atleast_1d(np.asarray(x, dtype=float))]
@@ -250,6 +260,9 @@ class IKMethods:
                 w1=vec(w1),
                 w2=vec(w2),
                 max_iterations=int(max_iterations),
+                step=str(step),
+                difference=str(difference),
+                tolerance=float(tolerance),
             )
         )
         return PenaltyResult(
@@ -258,6 +271,9 @@ class IKMethods:
             criterion=float(d["criterion"]),
             objective=float(d["objective"]),
             converged=bool(d["converged"]),
+            position_residual=float(d["position_residual"]),
+            reason=str(d["reason"]),
+            evaluations=int(d["evaluations"]),
         )
 
     # ---- paths ---------------------------------------------------------------------

@@ -109,15 +109,20 @@ class AnalyticSolutions:
 
 @dataclass(frozen=True)
 class PenaltyResult:
-    """Result of the textbook's §8.3 method: ``q`` = 0.5 (q^{m+1} + q^m), the number of
-    gradient ``iterations``, the ``criterion`` R and the ``objective`` Z = R + ΣF at q,
-    ``converged`` = the δ test stopped the search."""
+    """Result of the textbook's §8.3 method: the answer ``q`` (0.5 (q^{m+1} + q^m) with
+    the fixed step), the number of gradient ``iterations``, the ``criterion`` R and the
+    ``objective`` Z = R + ΣF at q, the ``position_residual`` |p* − p(q)| (m),
+    ``converged`` = the search stopped by its own test and √R ≤ tolerance, ``reason``
+    in words and ``evaluations`` of Z."""
 
     q: Array
     iterations: int
     criterion: float
     objective: float
     converged: bool
+    position_residual: float
+    reason: str
+    evaluations: int
 
 
 @dataclass(frozen=True)

@@ -150,7 +150,9 @@ class Net:
         cls, kind: str, n: int, *, load_s: float = 1.0, process_s: float = 5.0, unload_s: float = 1.0
     ) -> Net:
         """A classic net: ``"philosophers"`` (n seats), ``"mutex"`` (n processes),
-        ``"buffer"`` (capacity n) or ``"cell"`` (one robot, n machines)."""
+        ``"buffer"`` (capacity n), ``"cell"`` (one robot, n machines), or a scalable
+        test net: ``"token_ring"`` (n stations), ``"pair_ring"`` (2ⁿ minimal
+        P-semiflows), ``"choice_ring"`` (2ⁿ minimal T-semiflows)."""
         return cls._wrap(_native.PetriNet.classic(kind, n, load_s, process_s, unload_s), kind)
 
     @classmethod
@@ -184,6 +186,12 @@ class Net:
     def to_pnml(self) -> str:
         """PNML text (ISO/IEC 15909-2; delays and descriptions in a robocell ``toolspecific``)."""
         return str(self._n.to_pnml())
+
+    def to_dot(self) -> str:
+        """Graphviz DOT text of the net: places (μ0, capacity), transitions and every arc —
+        normal, read (dashed, no head) and inhibitor (circle head) — with its weight and
+        kind as attributes (docs/petri.md)."""
+        return str(self._n.to_dot())
 
     def save(self, path: str | os.PathLike[str]) -> None:
         """Write ``.pnml`` or ``.json``/``.yaml`` (JSON text is valid YAML)."""
@@ -358,11 +366,27 @@ class Net:
         strategy: str = "bfs",
         progress: Progress | None = None,
         threads: int = 1,
+        semiflows: bool = False,
+        max_semiflow_rows: int = 100_000,
     ) -> Analysis:
-        """Reachability graph, properties with witnesses, bounds (from coverability when
-        the graph is incomplete) and invariants in one report (``threads`` as in
-        :meth:`reachability`)."""
-        _, text = self._n.analyze(max_states, max_seconds, max_bytes, strategy, progress, threads)
+        """Reachability graph, properties with witnesses, bounds (from invariants or
+        coverability when the graph is incomplete) and the P- and T-invariant bases in
+        one report (``threads`` as in :meth:`reachability`).
+
+        ``max_seconds`` bounds every phase, not only the exploration; a phase it (or its
+        own limit) stops is listed in ``incomplete`` and its answers are ``None``. The
+        minimal semiflows (Farkas, exponential in general) only with ``semiflows=True``,
+        within ``max_semiflow_rows`` rows of the Farkas table (docs/petri.md)."""
+        _, text = self._n.analyze(
+            max_states,
+            max_seconds,
+            max_bytes,
+            strategy,
+            progress,
+            threads,
+            bool(semiflows),
+            _count(max_semiflow_rows, "max_semiflow_rows"),
+        )
         r = json.loads(text)
         return _analysis(r)
 
@@ -381,14 +405,18 @@ class Net:
 
     # ---- invariants ---------------------------------------------------------------
 
-    def p_invariants(self) -> list[Invariant]:
-        """Minimal-support non-negative P-semiflows y (C·y = 0), with y·μ0 as value."""
+    def p_invariants(self, max_rows: int = 200_000, max_seconds: float | None = None) -> list[Invariant]:
+        """Minimal-support non-negative P-semiflows y (C·y = 0), with y·μ0 as value (Farkas;
+        their number can be exponential: :class:`~robocell.errors.LimitError` when the
+        table exceeds ``max_rows`` rows or the time ``max_seconds`` s)."""
         m0 = self.initial_marking
-        return [_inv(y, self.place_ids, int(np.dot(y, m0))) for y in self._n.p_invariants()]
+        ys = self._n.p_invariants(_count(max_rows, "max_rows"), max_seconds)
+        return [_inv(y, self.place_ids, int(np.dot(y, m0))) for y in ys]
 
-    def t_invariants(self) -> list[Invariant]:
-        """Minimal-support non-negative T-semiflows x (Cᵀ·x = 0)."""
-        return [_inv(x, self.transition_ids, 0) for x in self._n.t_invariants()]
+    def t_invariants(self, max_rows: int = 200_000, max_seconds: float | None = None) -> list[Invariant]:
+        """Minimal-support non-negative T-semiflows x (Cᵀ·x = 0), bounded as :meth:`p_invariants`."""
+        xs = self._n.t_invariants(_count(max_rows, "max_rows"), max_seconds)
+        return [_inv(x, self.transition_ids, 0) for x in xs]
 
     def p_invariant_basis(self) -> list[Invariant]:
         """Integer basis of every P-invariant (signs allowed)."""
@@ -515,6 +543,12 @@ class Net:
         return f"Net({self.name!r}, places={n_p}, transitions={n_t})"
 
 
+def _count(n: int, name: str) -> int:
+    if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 1:
+        raise InputError(f"{name} = {n!r}: expected an integer ≥ 1")
+    return int(n)
+
+
 def _inv(v: Sequence[int], ids: list[str], value: int) -> Invariant:
     return Invariant({ids[i]: int(c) for i, c in enumerate(v) if c != 0}, value)
 
@@ -544,6 +578,9 @@ def _analysis(r: dict[str, Any]) -> Analysis:
         home_marking=r["home_marking"],
         p_invariants=invs(r["p_invariants"], r["places"]),
         t_invariants=invs(r["t_invariants"], r["transitions"]),
+        p_invariant_basis=invs(r["p_invariant_basis"], r["places"]),
+        t_invariant_basis=invs(r["t_invariant_basis"], r["transitions"]),
+        incomplete=list(r["incomplete"]),
         report=r,
     )
 

@@ -213,7 +213,11 @@ class Isomorphism:
 
 @dataclass(frozen=True)
 class Analysis:
-    """The full report of :meth:`robocell.petri.Net.analyze` (the CLI's ``--json``)."""
+    """The full report of :meth:`robocell.petri.Net.analyze` (the CLI's ``--json``).
+
+    ``p_invariants``/``t_invariants`` are the minimal semiflows when asked for
+    (``semiflows=True``), else empty; the bases are always there. ``incomplete`` lists
+    the phases a bound stopped ("phase: why"); empty when every answer is final."""
 
     states: int
     edges: int
@@ -230,4 +234,7 @@ class Analysis:
     home_marking: bool | None
     p_invariants: list[Invariant]
     t_invariants: list[Invariant]
+    p_invariant_basis: list[Invariant]
+    t_invariant_basis: list[Invariant]
+    incomplete: list[str]
     report: dict[str, Any] = field(repr=False)

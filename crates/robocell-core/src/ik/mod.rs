@@ -9,8 +9,9 @@
 //!   two-link angular, R-P, SCARA, 6R and RRP with a spherical wrist (up to 8 solutions).
 //! - [`inverse_transform`]: the §8.5 inverse-transform method on z-y-z and z-x-z
 //!   gimbals (both solutions).
-//! - [`penalty`]: the textbook's §8.3 method exactly (criterion R over the six
-//!   super-diagonal elements, penalties F1/F2, forward-difference gradient steps).
+//! - [`penalty`]: the textbook's §8.3 method (criterion R over the six super-diagonal
+//!   elements, penalties F1/F2, gradient steps by forward or central differences, the
+//!   textbook's fixed step or Armijo backtracking).
 //! - [`track`]: §8.3 path tracking (table q_i^k, central differences, jumps, deviation
 //!   of the gripper from the path between reference points) and cartesian paths.
 //! - [`select`]: one solution on a fixed branch or nearest a reference q (planners).
@@ -32,5 +33,5 @@ pub mod velocity;
 
 pub use analytic::{ikine_a, AnalyticSolutions, AnalyticSolver};
 pub use lm::{ikine_lm, ikine_lm_batch, IkSolution, LmOptions, Mask, Reason, Residual};
-pub use penalty::{ikine_penalty, PenaltyOptions, PenaltyResult};
+pub use penalty::{ikine_penalty, Difference, PenaltyOptions, PenaltyResult, Step};
 pub use select::ikine_near;
