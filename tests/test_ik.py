@@ -162,3 +162,23 @@ def test_bad_path_files(cli, name: str, phrase: str) -> None:
     assert r.returncode == 2, r.stdout + r.stderr
     assert phrase in r.stderr, r.stderr
     assert "Traceback" not in r.stderr
+
+
+def test_penalty_method_step_rules_and_residual() -> None:
+    """A target where the textbook's fixed step h = 0.5 falls into a 2-cycle 5.9 mm away
+    (h·λmax just above 2): backtracking converges, central differences more closely."""
+    rpr = Robot.load("textbook_rpr")
+    q, q0 = np.array([-0.014, 0.5367, -1.7322]), [-0.2084, 0.5084, -1.7127]
+    T = rpr.fkine(q)
+    fixed = rpr.ikine_penalty(T, q0, step="fixed")
+    assert not fixed.converged and 5e-3 < fixed.position_residual < 7e-3
+    assert fixed.reason.startswith("iteration limit, but √R")
+    bt = rpr.ikine_penalty(T, q0)
+    assert bt.converged and bt.position_residual < 1e-6 and bt.reason == "step below delta"
+    c = rpr.ikine_penalty(T, q0, difference="central")
+    assert c.converged and c.position_residual < 1e-8 and np.allclose(c.q, q, atol=1e-7)
+    assert c.evaluations > c.iterations
+    with pytest.raises(InputError, match="step = `armijo`"):
+        rpr.ikine_penalty(T, q0, step="armijo")
+    with pytest.raises(InputError, match="difference"):
+        rpr.ikine_penalty(T, q0, difference="backward")

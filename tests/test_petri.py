@@ -393,3 +393,35 @@ def test_threads_give_the_same_graph():
         assert one.successors(i) == two.successors(i)
     with pytest.raises((OverflowError, ValueError, TypeError)):
         net.reachability(threads=-1)
+
+
+def test_invariant_basis_always_semiflows_on_request() -> None:
+    from robocell.errors import LimitError
+
+    ring = Net.classic("pair_ring", 30)  # 30 markings, 2^30 minimal P-semiflows
+    a = ring.analyze()
+    assert a.states == 30 and len(a.p_invariant_basis) == 31 and a.p_invariants == []
+    assert a.report["p_invariants"] is None and a.incomplete == []
+    b = ring.analyze(semiflows=True, max_semiflow_rows=500)
+    assert len(b.incomplete) == 1 and b.incomplete[0].startswith("P-semiflows: more than 500")
+    assert [str(x) for x in b.t_invariants] == [" + ".join(f"t{i}" for i in range(30))]
+    with pytest.raises(LimitError, match="incomplete: the minimal P-semiflows were not all found"):
+        ring.p_invariants(max_rows=500)
+    assert len(Net.classic("pair_ring", 5).p_invariants()) == 32
+    assert len(Net.classic("choice_ring", 5).t_invariants()) == 32
+    with pytest.raises(InputError):
+        ring.analyze(max_semiflow_rows=0)
+
+
+def test_net_dot_has_every_arc_kind() -> None:
+    n = Net("dot")
+    n.add_place("a", 1)
+    n.add_place("b", 0, capacity=2)
+    n.add_place("r", 1)
+    n.add_place("z", 0)
+    n.add_transition("t", inputs={"a": 1}, outputs={"b": 2}, reads={"r": 1}, inhibitors={"z": 1})
+    d = n.to_dot()
+    assert '"p:b" [shape=circle, label="b\\n0\\ncap = 2", tokens=0, capacity=2];' in d
+    assert '"p:r" -> "t:t" [kind=read, weight=1, style=dashed, dir=none];' in d
+    assert '"p:z" -> "t:t" [kind=inhibitor, weight=1, arrowhead=odot];' in d
+    assert '"t:t" -> "p:b" [kind=normal, weight=2, label="2"];' in d

@@ -37,6 +37,7 @@ def test_analyze_json_philosophers_pnml(capsys: pytest.CaptureFixture[str], tmp_
                 "analyze",
                 str(NETS / "pnml" / "philosophers3_mcc_dialect.pnml"),
                 "--json",
+                "--semiflows",
                 "--dot",
                 str(dot),
             ]
@@ -51,6 +52,9 @@ def test_analyze_json_philosophers_pnml(capsys: pytest.CaptureFixture[str], tmp_
     assert r["live"] is False and r["reversible"] is False
     assert all(v == 1 for v in r["bounds"].values())
     assert len(r["p_invariants"]) == 6 and len(r["t_invariants"]) == 3
+    assert r["incomplete"] == [] and set(r["phases"]) >= {"reachability", "properties", "semiflows"}
+    # 3 philosophers: 12 places, 9 transitions, rank(C) = 6: bases of 12 − 6 and 9 − 6 vectors.
+    assert len(r["p_invariant_basis"]) == 6 and len(r["t_invariant_basis"]) == 3
     text = dot.read_text(encoding="utf-8")
     assert text.startswith("digraph") and text.count("->") == r["edges"]
 
@@ -89,3 +93,36 @@ def test_bad_file_is_one_line_exit_2(capsys: pytest.CaptureFixture[str]) -> None
     assert main(["petri", "analyze", str(ROOT / "tests" / "bad" / "petri" / "bad_xml.pnml")]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "not well-formed XML" in err
+
+
+def test_analyze_summarises_long_output_and_writes_it_whole(
+    cli, tmp_path: Path  # type: ignore[no-untyped-def]
+) -> None:
+    from robocell.petri import Net
+
+    # 2^60 minimal P-semiflows, 60 markings: the basis is instant, --semiflows is bounded.
+    ring = tmp_path / "pair_ring.pnml"
+    Net.classic("pair_ring", 60).save(ring)
+    out = tmp_path / "report.json"
+    p = cli("petri", "analyze", str(ring), "--semiflows", "--max-semiflows", "2000", "--out", str(out))
+    assert p.returncode == 0, p.stderr
+    lines = p.stdout.splitlines()
+    assert max(len(x) for x in lines) <= 260
+    assert "bounds: 120 places, largest bound 1 (per place in --json/--out)" in p.stdout
+    assert "P-invariant basis: 61" in p.stdout and "… 51 more (all in --json/--out)" in p.stdout
+    assert "incomplete: P-semiflows: more than 2000 intermediate rows" in p.stdout
+    r = json.loads(out.read_text(encoding="utf-8"))
+    assert len(r["bounds"]) == 120 and len(r["p_invariant_basis"]) == 61
+    assert "incomplete" in r["p_invariants"] and len(r["t_invariants"]) == 1
+
+
+def test_analyze_max_seconds_bounds_every_phase(cli, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    from robocell.petri import Net
+
+    ring = tmp_path / "token_ring.pnml"
+    Net.classic("token_ring", 16).save(ring)  # 1.6 million markings
+    p = cli("petri", "analyze", str(ring), "--max-seconds", "0.5")
+    assert p.returncode == 0, p.stderr
+    assert "INCOMPLETE (stopped by max_seconds = 0.5)" in p.stdout
+    assert "incomplete: reachability: stopped by max_seconds = 0.5 after" in p.stdout
+    assert "bounded: yes   safe: yes" in p.stdout  # structural bounds from the invariants

@@ -2,10 +2,11 @@
 //! computes every property, shared by the CLI (`robocell petri analyze --json`) and
 //! Python (`Net.analyze()`).
 //!
-//! Every phase runs within one time budget ([`Deadline`], `max_seconds`): the
-//! exploration, the properties (witness paths, components), the siphons of the
-//! witnesses, the invariant bases, the minimal semiflows (only on request — their
-//! number can be exponential) and Karp–Miller coverability. A phase that the budget
+//! Every phase runs within one time budget ([`Deadline`], `max_seconds`), in this
+//! order: the invariant bases (polynomial, so first), the exploration (with three
+//! quarters of the time left), the properties (witness paths, components), the siphons
+//! of the witnesses, the minimal semiflows (only on request — their number can be
+//! exponential), structural bounds and Karp–Miller coverability. A phase that the budget
 //! or its own limit stops is named in `incomplete` ("phase: why") and its answers are
 //! `null` or marked `{"incomplete": why}`; `phases` gives the seconds of each phase.
 
@@ -22,7 +23,7 @@ use crate::invariants::{
 use crate::karp_miller::coverability_within;
 use crate::net::Net;
 use crate::properties::{properties_within, Properties};
-use crate::reachability::{explore, Limits, Progress, ReachabilityGraph};
+use crate::reachability::{explore, Limits, Progress, ReachabilityGraph, StopReason};
 
 /// Deadlock witnesses kept in a report.
 pub const MAX_WITNESSES: usize = 20;
@@ -291,20 +292,10 @@ pub fn analyze_with(
 ) -> Result<(ReachabilityGraph, Value)> {
     let deadline = Deadline::after(opts.limits.max_seconds);
     let mut ph = Phases::default();
-    let g = ph.time("reachability", || explore(net, &opts.limits, progress))?;
-    ph.incomplete.extend(exploration_note(&g));
-    let props = ph.time("properties", || {
-        properties_within(net, &g, opts.max_witnesses, &deadline)
-    });
-    if let Some(s) = &props.stopped {
-        ph.incomplete.push(format!("properties: {s}"));
-    }
     let pids: Vec<String> = net.places.iter().map(|p| p.id.clone()).collect();
     let tids: Vec<String> = net.transitions.iter().map(|t| t.id.clone()).collect();
-    let t = Instant::now();
-    let witnesses = witnesses_json(net, &props, &deadline, &mut ph);
-    ph.seconds
-        .insert("siphons".into(), json!(t.elapsed().as_secs_f64()));
+    // The cheap structural phases first, then the exploration with three quarters of
+    // what is left (the rest is for the phases that read the graph).
     let pt = place_transition_incidence(net);
     let tp = net.incidence_matrix();
     let r = ph.time("p_invariant_basis", || {
@@ -315,6 +306,25 @@ pub fn analyze_with(
         rational_basis_within(&tp, &deadline)
     });
     let (tbasis, _) = basis_json(r, &tids, "T-invariant basis", &deadline, &mut ph);
+    let limits = Limits {
+        max_seconds: deadline.remaining().map(|s| (0.75 * s).max(1e-3)),
+        ..opts.limits
+    };
+    let mut g = ph.time("reachability", || explore(net, &limits, progress))?;
+    if let (Some(StopReason::MaxSeconds(_)), Some(total)) = (&g.stopped_by, deadline.limit()) {
+        g.stopped_by = Some(StopReason::MaxSeconds(total)); // the user's bound, not the share
+    }
+    ph.incomplete.extend(exploration_note(&g));
+    let props = ph.time("properties", || {
+        properties_within(net, &g, opts.max_witnesses, &deadline)
+    });
+    if let Some(s) = &props.stopped {
+        ph.incomplete.push(format!("properties: {s}"));
+    }
+    let t = Instant::now();
+    let witnesses = witnesses_json(net, &props, &deadline, &mut ph);
+    ph.seconds
+        .insert("siphons".into(), json!(t.elapsed().as_secs_f64()));
     let t = Instant::now();
     let (pinv, pinv_v) = semiflows_json(&pt, opts, &deadline, &pids, "P-semiflows", &mut ph);
     let (tinv, _) = semiflows_json(&tp, opts, &deadline, &tids, "T-semiflows", &mut ph);

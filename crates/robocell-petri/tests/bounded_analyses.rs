@@ -186,7 +186,9 @@ fn max_seconds_bounds_the_whole_analysis() {
         "{why:?}"
     );
     assert_eq!(r["live"], serde_json::Value::Null);
-    assert!(r["phases"]["reachability"].as_f64().unwrap() >= 0.3);
+    // The exploration gets three quarters of the budget left after the bases.
+    let explored = r["phases"]["reachability"].as_f64().unwrap();
+    assert!((0.2..0.3).contains(&explored), "{explored}");
 }
 
 #[test]

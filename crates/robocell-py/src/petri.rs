@@ -576,8 +576,8 @@ fn petri_isomorphic(
     budget: usize,
 ) -> PyResult<Option<String>> {
     let lim = limits(max_states, None, None, "bfs", 1)?;
-    let (ga, _) = run_explore(py, &a.net, &lim, None, false)?;
-    let (gb, _) = run_explore(py, &b.net, &lim, None, false)?;
+    let (ga, _) = run_explore(py, &a.net, &lim, None, None)?;
+    let (gb, _) = run_explore(py, &b.net, &lim, None, None)?;
     let iso = petri::isomorphism::isomorphic(&a.net, &ga, &b.net, &gb, budget).map_err(to_py)?;
     Ok(iso.map(|i| {
         let tmap: serde_json::Map<String, serde_json::Value> = i
