@@ -2,16 +2,24 @@
 #   make demo   set everything up from scratch and run the main job on the bundled example
 #   make test   set up the same way and run every test (Rust, Python, lints)
 #   make bench  benchmarks: Rust criterion kernels + Python side-by-side with peers
-#   make lint   formatting and static checks only
+#   make check  the quick loop: cargo fmt --check, clippy, ruff (no build of the extension)
+#   make lint   check + the stub and schema checks (needs the extension)
+#
+# One cargo profile, `develop` (Cargo.toml: release without fat LTO, parallel codegen,
+# debug assertions and overflow checks), is shared by the extension that `make develop`
+# installs, by `cargo test` and by clippy, so the workspace is compiled once for the
+# extension and the tests and clippy reuses their build scripts and proc-macros.
+# `make bench` builds with the fully optimised `release`/`bench` profiles.
 
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 PIP    := $(PY) -m pip
 CARGO  ?= cargo
+PROFILE := develop
 export PATH := $(CURDIR)/$(VENV)/bin:$(PATH)
 
-.PHONY: demo test test-rust test-python lint bench bench-rust bench-python develop setup schema clean
+.PHONY: demo test test-rust test-python check lint bench bench-rust bench-python develop develop-release setup schema clean
 
 $(VENV)/.ready: requirements-dev.txt
 	$(PYTHON) -m venv $(VENV)
@@ -21,9 +29,13 @@ $(VENV)/.ready: requirements-dev.txt
 
 setup: $(VENV)/.ready
 
-# Build the native extension (release) and install the package into .venv.
+# Build the native extension (the shared `develop` profile) and install the package into .venv.
 develop: setup
-	$(VENV)/bin/maturin develop --profile develop --quiet
+	$(VENV)/bin/maturin develop --profile $(PROFILE) --quiet
+
+# The fully optimised extension (fat LTO), for the Python benchmarks.
+develop-release: setup
+	$(VENV)/bin/maturin develop --release --quiet
 
 # The main job: plan, verify and time the textbook's two-machine cell; write its report.
 demo: develop
@@ -32,19 +44,21 @@ demo: develop
 test: develop test-rust test-python lint
 
 test-rust:
-	$(CARGO) test --workspace --exclude robocell-py
+	$(CARGO) test --workspace --exclude robocell-py --profile $(PROFILE)
 
 test-python: develop
 	$(PY) -m pytest
 
-lint: setup
+check: setup
 	$(CARGO) fmt --all -- --check
 	# library code: no unwrap/expect/panic (nothing may panic across the Python boundary)
-	$(CARGO) clippy --workspace --lib --bins --quiet -- -D warnings
+	$(CARGO) clippy --workspace --lib --bins --profile $(PROFILE) --quiet -- -D warnings
 	# tests and benches may unwrap: a failed setup is a failed test
-	$(CARGO) clippy --workspace --tests --benches --quiet -- -D warnings \
+	$(CARGO) clippy --workspace --tests --benches --profile $(PROFILE) --quiet -- -D warnings \
 		-A clippy::unwrap_used -A clippy::expect_used -A clippy::panic
 	$(VENV)/bin/ruff check python tests bench examples
+
+lint: check
 	$(PY) -m mypy.stubtest robocell._native --allowlist stubtest-allowlist.txt
 	$(PY) -m robocell.schema_gen --check
 
@@ -56,7 +70,7 @@ bench: bench-rust bench-python
 bench-rust:
 	$(CARGO) bench --workspace --exclude robocell-py
 
-bench-python: develop
+bench-python: develop-release
 	$(PIP) install --quiet -r requirements-bench.txt
 	$(PY) bench/run_all.py
 
