@@ -13,7 +13,6 @@ from typing import Any
 
 import numpy as np
 import pytest
-
 from robocell.cell import plan_cell
 from robocell.cell.report import write_report
 from robocell.petri import Net
@@ -51,7 +50,9 @@ def _from_transitions(petri: dict[str, Any]) -> Net:
     return n
 
 
-_NODE = re.compile(r'^\s*"p:(?P<id>[^"]+)" \[shape=circle, .*tokens=(?P<tok>\d+)(, capacity=(?P<cap>\d+))?\];$')
+_NODE = re.compile(
+    r'^\s*"p:(?P<id>[^"]+)" \[shape=circle, .*tokens=(?P<tok>\d+)(, capacity=(?P<cap>\d+))?\];$'
+)
 _TRANS = re.compile(r'^\s*"t:(?P<id>[^"]+)" \[shape=box')
 _ARC = re.compile(r'^\s*"(?P<a>[pt]:[^"]+)" -> "(?P<b>[pt]:[^"]+)" \[kind=(?P<kind>\w+), weight=(?P<w>\d+)')
 
@@ -84,7 +85,9 @@ def _deadlocks(net: Net) -> int:
 
 
 @pytest.fixture(scope="module", params=CELLS, ids=[c.stem for c in CELLS])
-def exported(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> tuple[Any, dict, Path]:
+def exported(
+    request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory
+) -> tuple[Any, dict, Path]:
     r = plan_cell(request.param)
     data = r.to_dict()
     out = tmp_path_factory.mktemp(request.param.stem)

@@ -96,7 +96,8 @@ def test_bad_file_is_one_line_exit_2(capsys: pytest.CaptureFixture[str]) -> None
 
 
 def test_analyze_summarises_long_output_and_writes_it_whole(
-    cli, tmp_path: Path  # type: ignore[no-untyped-def]
+    cli,
+    tmp_path: Path,  # type: ignore[no-untyped-def]
 ) -> None:
     from robocell.petri import Net
 

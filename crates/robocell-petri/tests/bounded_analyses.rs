@@ -29,12 +29,11 @@ fn rank(rows: &[Vec<f64>]) -> usize {
             continue;
         }
         m.swap(r, p);
-        for i in 0..m.len() {
+        let pivot = m[r].clone();
+        for (i, row) in m.iter_mut().enumerate() {
             if i != r {
-                let f = m[i][c] / m[r][c];
-                for k in 0..cols {
-                    m[i][k] -= f * m[r][k];
-                }
+                let f = row[c] / pivot[c];
+                row.iter_mut().zip(&pivot).for_each(|(x, p)| *x -= f * p);
             }
         }
         r += 1;

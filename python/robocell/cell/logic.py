@@ -1006,11 +1006,19 @@ def net_export(cn: CellNet) -> dict[str, Any]:
         }
         for t in ts
     ]
-    arcs = [{"source": p, "target": t.id, "weight": w, "kind": "normal"} for t in ts for p, w in t.inputs.items()]
-    arcs += [{"source": t.id, "target": p, "weight": w, "kind": "normal"} for t in ts for p, w in t.outputs.items()]
-    arcs += [{"source": p, "target": t.id, "weight": w, "kind": "read"} for t in ts for p, w in t.reads.items()]
+    arcs = [
+        {"source": p, "target": t.id, "weight": w, "kind": "normal"} for t in ts for p, w in t.inputs.items()
+    ]
     arcs += [
-        {"source": p, "target": t.id, "weight": w, "kind": "inhibitor"} for t in ts for p, w in t.inhibitors.items()
+        {"source": t.id, "target": p, "weight": w, "kind": "normal"} for t in ts for p, w in t.outputs.items()
+    ]
+    arcs += [
+        {"source": p, "target": t.id, "weight": w, "kind": "read"} for t in ts for p, w in t.reads.items()
+    ]
+    arcs += [
+        {"source": p, "target": t.id, "weight": w, "kind": "inhibitor"}
+        for t in ts
+        for p, w in t.inhibitors.items()
     ]
     return {"places": places, "transitions": transitions, "arcs": arcs, "net": cn.net.to_dict()}
 

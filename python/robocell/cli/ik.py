@@ -141,7 +141,8 @@ def run(args: argparse.Namespace) -> int:
             state = "converged" if r["converged"] else "not converged"
             print(
                 f"ikine_penalty (§8.3): {state} ({r['reason']}) after {r['iterations']} iterations, "
-                f"R = {r['criterion']:.3e}, position residual {r['position_residual_m']:.1e} m, q = {_fmt(r['q'])}"
+                f"R = {r['criterion']:.3e}, position residual {r['position_residual_m']:.1e} m, "
+                f"q = {_fmt(r['q'])}"
             )
     return 0 if ok else 1
 

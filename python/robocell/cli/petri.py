@@ -7,7 +7,7 @@ import json
 import sys
 from typing import Any
 
-from robocell.errors import InputError
+from robocell.errors import InputError, LimitError
 from robocell.petri import Net
 
 
@@ -33,7 +33,8 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     a.add_argument(
         "--semiflows",
         action="store_true",
-        help="also enumerate the minimal P-/T-semiflows (Farkas; exponential in general — the bases are always given)",
+        help="also enumerate the minimal P-/T-semiflows (Farkas; exponential in general; "
+        "the bases are always given)",
     )
     a.add_argument(
         "--max-semiflows",
@@ -42,7 +43,9 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         metavar="N",
         help="row limit of the Farkas table (default 100000); beyond it the semiflows are 'incomplete'",
     )
-    a.add_argument("--out", metavar="FILE", help="write the whole JSON report to FILE (the terminal shows a summary)")
+    a.add_argument(
+        "--out", metavar="FILE", help="write the whole JSON report to FILE (the terminal shows a summary)"
+    )
     a.set_defaults(func=analyze)
 
     s = ps.add_parser("simulate", help="token game (--fire) or timed run (--timed)")
@@ -279,6 +282,14 @@ def simulate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _semiflows(net: Net, kind: str) -> list[Any] | str:
+    """The minimal semiflows of ``show`` (Farkas, 10 s at most), or why not."""
+    try:
+        return net.p_invariants(max_seconds=10.0) if kind == "P" else net.t_invariants(max_seconds=10.0)
+    except LimitError as e:
+        return str(e)
+
+
 def show(args: argparse.Namespace) -> int:
     net = Net.load(args.net)
     if args.pnml:
@@ -295,8 +306,12 @@ def show(args: argparse.Namespace) -> int:
             "C": mats.C.tolist(),
             "places": mats.places,
             "transitions": mats.transitions,
-            "p_invariants": [y.weights for y in net.p_invariants()],
-            "t_invariants": [x.weights for x in net.t_invariants()],
+            **{
+                f"{k.lower()}_invariants": v
+                if isinstance(v := _semiflows(net, k), str)
+                else [y.weights for y in v]
+                for k in ("P", "T")
+            },
             "marked_graph": net.is_marked_graph,
         }
         json.dump(out, sys.stdout, indent=2, ensure_ascii=False)
@@ -316,6 +331,7 @@ def show(args: argparse.Namespace) -> int:
         print(" " * w + "".join(f"{p:>{w}}" for p in mats.places))
         for tid, row in zip(mats.transitions, m, strict=True):
             print(f"{tid:<{w}}" + "".join(f"{v:>{w}}" for v in row))
-    print("P-invariants: " + "; ".join(str(y) for y in net.p_invariants()))
-    print("T-invariants: " + "; ".join(str(x) for x in net.t_invariants()))
+    for k in ("P", "T"):
+        v = _semiflows(net, k)
+        print(f"{k}-invariants: " + (v if isinstance(v, str) else "; ".join(str(y) for y in v)))
     return 0
