@@ -45,6 +45,16 @@ impl Deadline {
         self.limit_s
     }
 
+    /// A deadline `seconds` from now, or this one if it comes sooner.
+    pub fn within(&self, seconds: f64) -> Deadline {
+        let now = self.elapsed();
+        let limit = self.limit_s.map_or(now + seconds, |l| l.min(now + seconds));
+        Deadline {
+            start: self.start,
+            limit_s: Some(limit),
+        }
+    }
+
     /// Is the budget spent?
     pub fn expired(&self) -> bool {
         self.limit_s.is_some_and(|l| self.elapsed() >= l)

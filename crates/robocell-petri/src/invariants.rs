@@ -121,6 +121,7 @@ pub fn semiflows_within(a: &[Vec<i64>], limits: &SemiflowLimits) -> Result<Semif
         };
         let (pos, rest): (Vec<_>, Vec<_>) = rows.into_iter().partition(|r| r.0[j] > 0);
         let (neg, zero): (Vec<_>, Vec<_>) = rest.into_iter().partition(|r| r.0[j] < 0);
+        let unchanged = zero.len();
         let mut next = zero;
         for p in &pos {
             for q in &neg {
@@ -137,7 +138,7 @@ pub fn semiflows_within(a: &[Vec<i64>], limits: &SemiflowLimits) -> Result<Semif
                 }
             }
         }
-        rows = match minimal(next, &limits.deadline) {
+        rows = match minimal(next, unchanged, &limits.deadline) {
             Some(r) => r,
             None => return stop(limits.deadline.reason()),
         };
@@ -171,8 +172,11 @@ pub fn semiflows(a: &[Vec<i64>], max_rows: usize) -> Result<Vec<Vec<i64>>> {
 }
 
 /// Keep only rows whose identity-part support is minimal (no other row's support is a
-/// proper subset; of equal supports keep one). `None` when the deadline passed.
-fn minimal(rows: Vec<FarkasRow>, deadline: &Deadline) -> Option<Vec<FarkasRow>> {
+/// proper subset; of equal supports keep one). The first `unchanged` rows are minimal
+/// among themselves already (the rows of the previous table with a zero in this
+/// column), so they are compared with the new rows only: O((old + new)·new) subset
+/// tests instead of O((old + new)²). `None` when the deadline passed.
+fn minimal(rows: Vec<FarkasRow>, unchanged: usize, deadline: &Deadline) -> Option<Vec<FarkasRow>> {
     let supports: Vec<Vec<usize>> = rows
         .iter()
         .map(|r| (0..r.1.len()).filter(|&k| r.1[k] != 0).collect())
@@ -180,11 +184,12 @@ fn minimal(rows: Vec<FarkasRow>, deadline: &Deadline) -> Option<Vec<FarkasRow>> 
     let subset = |a: &Vec<usize>, b: &Vec<usize>| a.iter().all(|x| b.binary_search(x).is_ok());
     let mut keep = vec![true; rows.len()];
     for i in 0..rows.len() {
-        // Each i scans every row: read the clock often.
+        // Each i scans many rows: read the clock often.
         if i % 64 == 0 && deadline.expired() {
             return None;
         }
-        for k in 0..rows.len() {
+        let from = if i < unchanged { unchanged } else { 0 };
+        for k in from..rows.len() {
             if i == k || !keep[k] {
                 continue;
             }

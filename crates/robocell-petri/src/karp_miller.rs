@@ -123,7 +123,8 @@ pub fn coverability_within(
     let mut work = 0usize;
     'work: while let Some(s) = stack.pop() {
         work += 1;
-        if deadline.tick(work) {
+        // A node costs a walk over its ancestors: read the clock often.
+        if work % 64 == 0 && deadline.expired() {
             complete = false;
             break 'work;
         }

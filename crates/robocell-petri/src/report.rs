@@ -32,6 +32,9 @@ pub const MAX_WITNESSES: usize = 20;
 /// semiflows were not asked for (a small, bounded attempt).
 pub const BOUNDS_SEMIFLOW_ROWS: usize = 10_000;
 
+/// Seconds at most for that attempt (less when the analysis' budget ends sooner).
+pub const BOUNDS_SEMIFLOW_SECONDS: f64 = 1.0;
+
 /// What to analyse and within which bounds.
 #[derive(Debug, Clone, Copy)]
 pub struct AnalysisOptions {
@@ -50,7 +53,7 @@ impl Default for AnalysisOptions {
         AnalysisOptions {
             limits: Limits::default(),
             semiflows: false,
-            max_semiflow_rows: 100_000,
+            max_semiflow_rows: 10_000,
             max_witnesses: MAX_WITNESSES,
         }
     }
@@ -142,7 +145,7 @@ fn semiflows_json(
 
 /// Bounds when the graph is incomplete: structural upper bounds ⌊y·μ0 / y(p)⌋ when
 /// every place is covered by a non-negative invariant (a semiflow, a basis vector that
-/// is one, or a semiflow of a small bounded Farkas run), else Karp–Miller on nets
+/// is one, or a semiflow of a small Farkas run: ≤ 10 000 rows, ≤ 1 s), else Karp–Miller on nets
 /// without inhibitors (null: unbounded).
 struct Bounds {
     values: Vec<Value>,
@@ -180,7 +183,7 @@ fn bounds_of(
         // a small Farkas table (BOUNDS_SEMIFLOW_ROWS), within the deadline.
         let limits = SemiflowLimits {
             max_rows: BOUNDS_SEMIFLOW_ROWS,
-            deadline: *deadline,
+            deadline: deadline.within(BOUNDS_SEMIFLOW_SECONDS),
         };
         let pt = place_transition_incidence(net);
         if let Ok(Semiflows::Complete(v)) =

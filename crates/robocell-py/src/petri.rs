@@ -307,7 +307,7 @@ impl PetriNet {
 
     /// Reachability graph plus the full analysis report (JSON text); every phase within
     /// `max_seconds`, the minimal semiflows only with `semiflows`.
-    #[pyo3(signature = (max_states = 10_000_000, max_seconds = None, max_bytes = None, strategy = "bfs", progress = None, threads = 1, semiflows = false, max_semiflow_rows = 100_000))]
+    #[pyo3(signature = (max_states = 10_000_000, max_seconds = None, max_bytes = None, strategy = "bfs", progress = None, threads = 1, semiflows = false, max_semiflow_rows = 10_000))]
     #[allow(clippy::too_many_arguments)] // the Python keyword arguments of the analysis' bounds
     fn analyze(
         &self,

@@ -39,9 +39,9 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     a.add_argument(
         "--max-semiflows",
         type=int,
-        default=100_000,
+        default=10_000,
         metavar="N",
-        help="row limit of the Farkas table (default 100000); beyond it the semiflows are 'incomplete'",
+        help="row limit of the Farkas table (default 10000); beyond it the semiflows are 'incomplete'",
     )
     a.add_argument(
         "--out", metavar="FILE", help="write the whole JSON report to FILE (the terminal shows a summary)"

@@ -367,7 +367,7 @@ class Net:
         progress: Progress | None = None,
         threads: int = 1,
         semiflows: bool = False,
-        max_semiflow_rows: int = 100_000,
+        max_semiflow_rows: int = 10_000,
     ) -> Analysis:
         """Reachability graph, properties with witnesses, bounds (from invariants or
         coverability when the graph is incomplete) and the P- and T-invariant bases in
