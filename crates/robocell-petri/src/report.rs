@@ -32,6 +32,10 @@ pub const MAX_WITNESSES: usize = 20;
 /// semiflows were not asked for (a small, bounded attempt).
 pub const BOUNDS_SEMIFLOW_ROWS: usize = 10_000;
 
+/// Largest incidence matrix (places × transitions) the invariant phases build densely
+/// (`i128` elimination: 64 MB at this size).
+pub const MAX_MATRIX_ENTRIES: usize = 4_000_000;
+
 /// Seconds at most for that attempt (less when the analysis' budget ends sooner).
 pub const BOUNDS_SEMIFLOW_SECONDS: f64 = 1.0;
 
@@ -178,7 +182,8 @@ fn bounds_of(
     }
     let mut structural = structural_bounds(net, covering);
     let covered = |s: &[Option<u64>]| !s.is_empty() && s.iter().all(|v| v.is_some());
-    if !covered(&structural) && !opts.semiflows {
+    let small = net.places.len().saturating_mul(net.transitions.len()) <= MAX_MATRIX_ENTRIES;
+    if !covered(&structural) && !opts.semiflows && small {
         // The basis vectors need not be non-negative: look for covering semiflows with
         // a small Farkas table (BOUNDS_SEMIFLOW_ROWS), within the deadline.
         let limits = SemiflowLimits {
@@ -299,8 +304,19 @@ pub fn analyze_with(
     let tids: Vec<String> = net.transitions.iter().map(|t| t.id.clone()).collect();
     // The cheap structural phases first, then the exploration with three quarters of
     // what is left (the rest is for the phases that read the graph).
-    let pt = place_transition_incidence(net);
-    let tp = net.incidence_matrix();
+    let entries = pids.len().saturating_mul(tids.len());
+    let dense = entries <= MAX_MATRIX_ENTRIES;
+    if !dense {
+        ph.incomplete.push(format!(
+            "invariants: the incidence matrix has {entries} entries, more than \
+             {MAX_MATRIX_ENTRIES} (dense integer elimination); none computed"
+        ));
+    }
+    let (pt, tp) = if dense {
+        (place_transition_incidence(net), net.incidence_matrix())
+    } else {
+        (Vec::new(), Vec::new())
+    };
     let r = ph.time("p_invariant_basis", || {
         rational_basis_within(&pt, &deadline)
     });
@@ -331,6 +347,11 @@ pub fn analyze_with(
     let t = Instant::now();
     let (pinv, pinv_v) = semiflows_json(&pt, opts, &deadline, &pids, "P-semiflows", &mut ph);
     let (tinv, _) = semiflows_json(&tp, opts, &deadline, &tids, "T-semiflows", &mut ph);
+    let (pinv, tinv, pbasis, tbasis) = if dense {
+        (pinv, tinv, pbasis, tbasis)
+    } else {
+        (Value::Null, Value::Null, Value::Null, Value::Null)
+    };
     if opts.semiflows {
         ph.seconds
             .insert("semiflows".into(), json!(t.elapsed().as_secs_f64()));
