@@ -8,7 +8,9 @@ use serde_json::{Map, Number, Value};
 use yaml_rust2::parser::{Event, MarkedEventReceiver, Parser};
 use yaml_rust2::scanner::{Marker, TScalarStyle};
 
-use crate::DocError;
+use crate::limits::{check_no_nul, read_text, DEFAULT_LIMITS};
+use crate::message::{clip, humanize};
+use crate::{DocError, Limits};
 
 /// A parsed document: the value tree plus the position of every field path.
 #[derive(Debug, Clone)]
@@ -31,28 +33,62 @@ pub struct Located<T> {
 impl Document {
     /// Read and parse a file; `.yaml`, `.yml` and `.json` are accepted.
     pub fn read(path: &Path) -> Result<Document, DocError> {
+        Document::read_with(path, &DEFAULT_LIMITS)
+    }
+
+    /// [`Document::read`] within explicit limits.
+    pub fn read_with(path: &Path, limits: &Limits) -> Result<Document, DocError> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| DocError::file(&name, format!("cannot read the file: {e}")))?;
-        Document::parse(&text, &name)
+        let text = read_text(path, limits)?;
+        Document::parse_with(&text, &name, limits)
     }
 
     /// Parse YAML or JSON text; `file` names it in error messages.
     pub fn parse(text: &str, file: &str) -> Result<Document, DocError> {
-        let mut builder = Builder::new(file);
-        let mut parser = Parser::new_from_str(text);
-        if let Err(e) = parser.load(&mut builder, false) {
-            let m = e.marker();
-            return Err(DocError {
-                file: file.to_string(),
-                line: Some(m.line()),
-                column: Some(m.col() + 1),
-                path: String::new(),
-                message: format!("not valid YAML/JSON: {}", e.info()),
-            });
+        Document::parse_with(text, file, &DEFAULT_LIMITS)
+    }
+
+    /// Parse within explicit limits: size, nesting depth and node count (aliases
+    /// expanded) are checked as the events arrive, so a hostile file stops early.
+    pub fn parse_with(text: &str, file: &str, limits: &Limits) -> Result<Document, DocError> {
+        if text.len() as u64 > limits.max_bytes {
+            return Err(DocError::file(
+                file,
+                format!(
+                    "the text is larger than the limit of {} bytes",
+                    limits.max_bytes
+                ),
+            ));
         }
-        if let Some(err) = builder.error {
-            return Err(err);
+        check_no_nul(text, file)?;
+        let mut builder = Builder::new(file, *limits);
+        let mut parser = Parser::new_from_str(text);
+        loop {
+            let (ev, mark) = parser.next_token().map_err(|e| {
+                let m = e.marker();
+                DocError {
+                    file: file.to_string(),
+                    line: Some(m.line()),
+                    column: Some(m.col() + 1),
+                    path: String::new(),
+                    message: match e.info() {
+                        // the scanner's own bound on `[`/`{` nesting (255 levels)
+                        "recursion limit exceeded" => format!(
+                            "lists and mappings are nested too deeply; the limit is {} levels",
+                            limits.max_depth
+                        ),
+                        info => format!("not valid YAML/JSON: {}", clip(info)),
+                    },
+                }
+            })?;
+            let end = ev == Event::StreamEnd;
+            builder.on_event(ev, mark);
+            if let Some(err) = builder.error {
+                return Err(err);
+            }
+            if end {
+                break;
+            }
         }
         let value = builder.root.unwrap_or(Value::Null);
         Ok(Document {
@@ -115,7 +151,7 @@ impl Document {
         serde_path_to_error::deserialize(value).map_err(|e| {
             let inner = e.path().to_string();
             let path = join_path(base, if inner == "." { "" } else { &inner });
-            self.error_at(&path, e.into_inner().to_string())
+            self.error_at(&path, humanize(&e.into_inner().to_string()))
         })
     }
 }
@@ -144,25 +180,77 @@ enum Frame {
     },
 }
 
+/// An anchored value with what repeating it costs: its node count and its depth.
+struct Anchored {
+    value: Value,
+    nodes: usize,
+    depth: usize,
+}
+
 struct Builder {
     file: String,
+    limits: Limits,
     stack: Vec<Frame>,
+    /// Nodes seen so far, aliases counted with every node they repeat.
+    nodes: usize,
+    /// Node count at the start of each open container (its size when it closes).
+    starts: Vec<usize>,
+    /// Deepest nesting below each open container (for anchors).
+    depths: Vec<usize>,
     root: Option<Value>,
     marks: HashMap<String, (usize, usize)>,
-    anchors: HashMap<usize, Value>,
+    anchors: HashMap<usize, Anchored>,
     error: Option<DocError>,
 }
 
 impl Builder {
-    fn new(file: &str) -> Self {
+    fn new(file: &str, limits: Limits) -> Self {
         Builder {
             file: file.to_string(),
+            limits,
             stack: Vec::new(),
+            nodes: 0,
+            starts: Vec::new(),
+            depths: Vec::new(),
             root: None,
             marks: HashMap::new(),
             anchors: HashMap::new(),
             error: None,
         }
+    }
+
+    /// Count `nodes` more values nested `depth` levels below the current one; false
+    /// (and the error recorded) when a limit is exceeded.
+    fn account(&mut self, nodes: usize, depth: usize, mark: Marker) -> bool {
+        self.nodes = self.nodes.saturating_add(nodes);
+        if self.nodes > self.limits.max_nodes {
+            let path = self.next_path();
+            let max = self.limits.max_nodes;
+            self.fail(
+                mark,
+                &path,
+                format!("the document has more than {max} values (YAML aliases repeat every value they name); the limit is {max}"),
+            );
+            return false;
+        }
+        let level = self.stack.len() + depth;
+        if level > self.limits.max_depth {
+            let path = self.next_path();
+            let max = self.limits.max_depth;
+            self.fail(
+                mark,
+                &path,
+                format!(
+                    "lists and mappings are nested more than {max} levels deep; the limit is {max}"
+                ),
+            );
+            return false;
+        }
+        let n = self.depths.len();
+        for (i, d) in self.depths.iter_mut().enumerate() {
+            *d = (*d).max(depth + (n - i));
+        }
+        true
     }
 
     fn fail(&mut self, mark: Marker, path: &str, message: String) {
@@ -224,6 +312,9 @@ impl Builder {
         self.marks
             .entry(path.clone())
             .or_insert((mark.line(), mark.col() + 1));
+        if !self.account(1, 0, mark) {
+            return;
+        }
         let value = match resolve_scalar(&text, style) {
             Ok(v) => v,
             Err(msg) => {
@@ -232,8 +323,46 @@ impl Builder {
             }
         };
         if anchor > 0 {
-            self.anchors.insert(anchor, value.clone());
+            let a = Anchored {
+                value: value.clone(),
+                nodes: 1,
+                depth: 0,
+            };
+            self.anchors.insert(anchor, a);
         }
+        self.place(value, mark);
+    }
+}
+
+impl Builder {
+    /// A list or mapping starts: one more node, one level deeper.
+    fn open(&mut self, mark: Marker) -> bool {
+        if !self.account(1, 1, mark) {
+            return false;
+        }
+        self.starts.push(self.nodes - 1);
+        self.depths.push(1);
+        true
+    }
+
+    /// `*name`: a copy of the anchored value, paid for in nodes and depth first.
+    fn alias(&mut self, id: usize, mark: Marker) {
+        if self.expecting_key() {
+            let path = self.next_path();
+            self.fail(mark, &path, "aliases cannot be used as mapping keys".into());
+            return;
+        }
+        let (nodes, depth) = match self.anchors.get(&id) {
+            Some(a) => (a.nodes, a.depth),
+            None => (1, 0),
+        };
+        if !self.account(nodes, depth, mark) {
+            return;
+        }
+        let value = self
+            .anchors
+            .get(&id)
+            .map_or(Value::Null, |a| a.value.clone());
         self.place(value, mark);
     }
 }
@@ -257,6 +386,9 @@ impl MarkedEventReceiver for Builder {
                 );
             }
             Event::SequenceStart(anchor, _) => {
+                if !self.open(mark) {
+                    return;
+                }
                 let path = self.next_path();
                 self.marks
                     .entry(path.clone())
@@ -268,6 +400,9 @@ impl MarkedEventReceiver for Builder {
                 });
             }
             Event::MappingStart(anchor, _) => {
+                if !self.open(mark) {
+                    return;
+                }
                 let path = self.next_path();
                 self.marks
                     .entry(path.clone())
@@ -285,20 +420,19 @@ impl MarkedEventReceiver for Builder {
                     Some(Frame::Map { map, anchor, .. }) => (Value::Object(map), anchor),
                     None => return,
                 };
+                let nodes = self.nodes - self.starts.pop().unwrap_or(0);
+                let depth = self.depths.pop().unwrap_or(1);
                 if anchor > 0 {
-                    self.anchors.insert(anchor, value.clone());
+                    let a = Anchored {
+                        value: value.clone(),
+                        nodes,
+                        depth,
+                    };
+                    self.anchors.insert(anchor, a);
                 }
                 self.place(value, mark);
             }
-            Event::Alias(id) => {
-                let value = self.anchors.get(&id).cloned().unwrap_or(Value::Null);
-                if self.expecting_key() {
-                    let path = self.next_path();
-                    self.fail(mark, &path, "aliases cannot be used as mapping keys".into());
-                } else {
-                    self.place(value, mark);
-                }
-            }
+            Event::Alias(id) => self.alias(id, mark),
             Event::DocumentStart if self.root.is_some() => {
                 self.fail(
                     mark,
@@ -329,11 +463,15 @@ fn resolve_scalar(text: &str, style: TScalarStyle) -> Result<Value, String> {
         ".inf" | ".nan" | "inf" | "nan" | "infinity"
     ) {
         return Err(format!(
-            "`{text}` is not a finite number; every number must be finite"
+            "`{}` is not a finite number; every number must be finite",
+            clip(text)
         ));
     }
     if let Ok(i) = text.parse::<i64>() {
         return Ok(Value::Number(Number::from(i)));
+    }
+    if let Ok(u) = text.parse::<u64>() {
+        return Ok(Value::Number(Number::from(u)));
     }
     let looks_numeric =
         text.starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '+' || c == '.');
@@ -342,7 +480,8 @@ fn resolve_scalar(text: &str, style: TScalarStyle) -> Result<Value, String> {
             return match Number::from_f64(f) {
                 Some(n) if f.is_finite() => Ok(Value::Number(n)),
                 _ => Err(format!(
-                    "`{text}` is not a finite number; every number must be finite"
+                    "`{}` is too large: it overflows a double (at most about 1.8e308)",
+                    clip(text)
                 )),
             };
         }
@@ -416,6 +555,86 @@ mod tests {
         let e = Document::parse("a: [1, 2\n", "t.yaml").unwrap_err();
         assert!(e.message.contains("not valid YAML"), "{e}");
         assert!(e.line.is_some());
+    }
+
+    fn limits(max_depth: usize, max_nodes: usize) -> Limits {
+        Limits {
+            max_depth,
+            max_nodes,
+            ..Limits::default()
+        }
+    }
+
+    #[test]
+    fn alias_bomb_is_refused_in_one_line() {
+        let mut text = String::from("a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n");
+        for i in 1..10 {
+            let prev = format!("*a{}", i - 1);
+            let row = vec![prev; 10].join(", ");
+            text.push_str(&format!("a{i}: &a{i} [{row}]\n"));
+        }
+        let e = Document::parse(&text, "bomb.yaml").unwrap_err();
+        assert!(e.message.contains("more than 4000000 values"), "{e}");
+        assert!(!e.to_string().contains('\n'));
+    }
+
+    #[test]
+    fn aliases_within_the_limit_are_expanded() {
+        let doc = Document::parse("a: &p [1, 2]\nb: *p\nc: [*p, *p]\n", "t.yaml").unwrap();
+        assert_eq!(doc.value["c"][1][1], Value::from(2));
+        let e = Document::parse_with("a: &p [1, 2]\nb: [*p, *p]\n", "t.yaml", &limits(128, 8))
+            .unwrap_err();
+        assert_eq!((e.line, e.path.as_str()), (Some(2), "b[1]"));
+    }
+
+    #[test]
+    fn depth_is_limited_for_yaml_json_and_aliases() {
+        let deep = format!("{}1{}", "[".repeat(200_000), "]".repeat(200_000));
+        let e = Document::parse(&deep, "deep.json").unwrap_err();
+        assert!(
+            e.message.contains("nested too deeply; the limit is 128"),
+            "{e}"
+        );
+        let block: String = (0..300)
+            .map(|i| format!("{}k{i}:\n", " ".repeat(i)))
+            .collect();
+        let e = Document::parse(&block, "deep.yaml").unwrap_err();
+        assert!(e.message.contains("nested more than 128 levels"), "{e}");
+        assert_eq!(e.line, Some(129));
+        let ok = format!("{}1{}", "[".repeat(128), "]".repeat(128));
+        assert!(Document::parse(&ok, "ok.json").is_ok());
+        // an alias of a 3-deep value placed 2 levels down is 5 deep
+        let text = "a: &p [[[1]]]\nb: [[*p]]\n";
+        assert!(Document::parse_with(text, "t.yaml", &limits(6, 100)).is_ok());
+        let e = Document::parse_with(text, "t.yaml", &limits(5, 100)).unwrap_err();
+        assert_eq!(e.path, "b[0][0]");
+    }
+
+    #[test]
+    fn huge_numbers_are_too_large_and_clipped() {
+        let big = "9".repeat(400);
+        let e = Document::parse(&format!("a: {big}\n"), "t.yaml").unwrap_err();
+        assert!(e.message.contains("too large"), "{e}");
+        assert!(e.message.len() < 150, "{e}");
+        let doc = Document::parse("a: 18446744073709551615\n", "t.yaml").unwrap();
+        assert_eq!(doc.value["a"].as_u64(), Some(u64::MAX));
+    }
+
+    #[test]
+    fn nul_byte_is_not_a_missing_field() {
+        let e = Document::parse("name: x\n\0joints: []\n", "t.yaml").unwrap_err();
+        assert!(e.message.contains("NUL byte"), "{e}");
+        assert_eq!(e.line, Some(2));
+    }
+
+    #[test]
+    fn serde_messages_have_no_rust_type_names() {
+        let e = Document::parse("5", "t.yaml")
+            .unwrap()
+            .deserialize::<Top>()
+            .unwrap_err();
+        assert!(e.message.contains("expected a mapping of fields"), "{e}");
+        assert!(!e.message.contains("struct"), "{e}");
     }
 
     #[test]
