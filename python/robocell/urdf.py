@@ -82,13 +82,52 @@ def _element_path(parent: _Element | None, tag: str, attrib: dict[str, str]) -> 
     return step if parent is None else f"{parent.path}/{step}"
 
 
+#: Deepest element nesting and most elements of a URDF (docs/limits.md); a real
+#: URDF nests 4 levels and has a few hundred elements.
+MAX_XML_DEPTH = 128
+MAX_XML_ELEMENTS = 1_000_000
+
+
+class _Refused(Exception):
+    """A construct the reader refuses (DTD, entity, limit), raised from expat callbacks."""
+
+
 def _parse_xml(text: bytes, file: str) -> _Element:
-    """Parse XML into `_Element`s that know their line and column (1-based)."""
+    """Parse XML into `_Element`s that know their line and column (1-based).
+
+    Like the PNML reader, a DOCTYPE (and with it every entity declaration, internal or
+    external) is refused: a URDF needs none, and entities are how XML bombs and
+    external-entity reads (XXE) get in. Depth and element count are bounded.
+    """
     parser = expat.ParserCreate()
+    parser.SetParamEntityParsing(expat.XML_PARAM_ENTITY_PARSING_NEVER)
     stack: list[_Element] = []
     root: list[_Element] = []
+    count = [0]
+
+    def refuse(message: str) -> None:
+        raise _Refused(parser.CurrentLineNumber, parser.CurrentColumnNumber + 1, message)
+
+    def doctype(*_: object) -> None:
+        refuse("a DOCTYPE is not allowed in a URDF (DTDs and entities are refused)")
+
+    def entity(*_: object) -> None:
+        refuse("entity declarations are not allowed in a URDF")
+
+    def external(*_: object) -> int:
+        refuse("external entities are not allowed in a URDF")
+        return 0
+
+    parser.StartDoctypeDeclHandler = doctype
+    parser.EntityDeclHandler = entity
+    parser.ExternalEntityRefHandler = external
 
     def start(tag: str, attrib: dict[str, str]) -> None:
+        count[0] += 1
+        if len(stack) >= MAX_XML_DEPTH:
+            refuse(f"elements are nested more than {MAX_XML_DEPTH} levels deep; the limit is {MAX_XML_DEPTH}")
+        if count[0] > MAX_XML_ELEMENTS:
+            refuse(f"more than {MAX_XML_ELEMENTS} elements; the limit is {MAX_XML_ELEMENTS}")
         parent = stack[-1] if stack else None
         el = _Element(
             tag,
@@ -110,6 +149,9 @@ def _parse_xml(text: bytes, file: str) -> _Element:
     parser.EndElementHandler = end
     try:
         parser.Parse(text, True)
+    except _Refused as e:
+        line, col, message = e.args
+        raise ModelError(f"{file}:{line}:{col}: {message}", file=file, line=line, column=col) from None
     except expat.ExpatError as e:
         msg = expat.ErrorString(e.code)
         col = e.offset + 1
@@ -120,6 +162,8 @@ def _parse_xml(text: bytes, file: str) -> _Element:
             line=e.lineno,
             column=col,
         ) from None
+    if not root:
+        raise ModelError(f"{file}: no <robot> element", file=file)
     return root[0]
 
 
@@ -663,6 +707,14 @@ def _link_inertials(robot: Robot) -> list[tuple[float, Array, Array] | None]:
     return out
 
 
+def _comment(text: str) -> str:
+    """Text safe inside an XML comment: no `--` and no trailing `-` (XML 1.0 §2.5)."""
+    out = "".join(c for c in text if c >= " " or c == "\t")
+    while "--" in out:
+        out = out.replace("--", "- -")
+    return out + " " if out.endswith("-") else out
+
+
 def export_urdf(robot: Robot) -> str:
     """The robot as URDF XML text (SI units).
 
@@ -684,7 +736,7 @@ def export_urdf(robot: Robot) -> str:
     links = ["base_link"] + [f"link{i + 1}" for i in range(n)]
 
     out = ['<?xml version="1.0"?>']
-    out.append(f"<!-- {robot.name}: exported by robocell from a {robot.convention} robot description. -->")
+    out.append(f"<!-- {_comment(robot.name)}: exported by robocell from a {robot.convention} robot description. -->")
     out.append("<!-- Units m, rad, kg. Link i frame: joint i's axis is its z axis (URDF needs the axis -->")
     out.append(
         "<!-- through the child link origin); acceleration limits, motors and gravity are not in URDF. -->"

@@ -17,6 +17,8 @@ mod message;
 mod tree;
 
 pub use error::DocError;
-pub use limits::{check_no_nul, read_text, text_from_bytes, Limits, DEFAULT_LIMITS};
+pub use limits::{
+    check_no_nul, check_xml_depth, read_text, text_from_bytes, Limits, DEFAULT_LIMITS,
+};
 pub use message::{clip, clip_quoted, humanize, MAX_ECHO};
 pub use tree::{Document, Located};

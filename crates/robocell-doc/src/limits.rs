@@ -98,6 +98,66 @@ pub fn check_no_nul(text: &str, file: &str) -> Result<(), DocError> {
     }
 }
 
+/// XML nested deeper than `limits.max_depth` elements, found by a linear scan before
+/// any tree is built (a tree builder that recurses would overflow the stack first).
+/// Comments, CDATA, processing instructions, declarations and quoted attribute values
+/// are skipped; the scan is not a validator — the real parser still reads the text.
+pub fn check_xml_depth(text: &str, file: &str, limits: &Limits) -> Result<(), DocError> {
+    let b = text.as_bytes();
+    let (mut i, mut depth) = (0usize, 0usize);
+    while let Some(off) = b.get(i..).and_then(|r| r.iter().position(|&c| c == b'<')) {
+        let at = i + off;
+        let rest = &text[at..];
+        let skip_to = |end: &str| rest.find(end).map_or(b.len(), |k| at + k + end.len());
+        if rest.starts_with("<!--") {
+            i = skip_to("-->");
+        } else if rest.starts_with("<![CDATA[") {
+            i = skip_to("]]>");
+        } else if rest.starts_with("<?") {
+            i = skip_to("?>");
+        } else if rest.starts_with("<!") {
+            i = skip_to(">");
+        } else if rest.starts_with("</") {
+            depth = depth.saturating_sub(1);
+            i = skip_to(">");
+        } else {
+            let end = tag_end(b, at + 1);
+            if b.get(end.saturating_sub(1)) != Some(&b'/') {
+                depth += 1;
+            }
+            if depth > limits.max_depth {
+                let (line, column) = line_col(text, at);
+                let max = limits.max_depth;
+                return Err(DocError {
+                    file: file.to_string(),
+                    line: Some(line),
+                    column: Some(column),
+                    path: String::new(),
+                    message: format!(
+                        "elements are nested more than {max} levels deep; the limit is {max}"
+                    ),
+                });
+            }
+            i = end + 1;
+        }
+    }
+    Ok(())
+}
+
+/// Index of the `>` closing the tag that starts before `from` (quotes skipped).
+fn tag_end(b: &[u8], from: usize) -> usize {
+    let mut quote = None;
+    for (k, &c) in b.iter().enumerate().skip(from) {
+        match (quote, c) {
+            (None, b'"' | b'\'') => quote = Some(c),
+            (Some(q), _) if c == q => quote = None,
+            (None, b'>') => return k,
+            _ => {}
+        }
+    }
+    b.len()
+}
+
 /// 1-based line and column (in characters) of byte offset `at` in `text`.
 fn line_col(text: &str, at: usize) -> (usize, usize) {
     let before = text.get(..at).unwrap_or(text);
@@ -115,6 +175,27 @@ mod tests {
         let e = check_no_nul("a: 1\nbb\0c\n", "t.yaml").unwrap_err();
         assert_eq!((e.line, e.column), (Some(2), Some(3)));
         assert!(e.message.contains("NUL byte"), "{e}");
+    }
+
+    #[test]
+    fn xml_depth_is_scanned_without_recursion() {
+        let deep = format!(
+            "<a>{}{}</a>",
+            "<p x='>'>".repeat(300_000),
+            "</p>".repeat(300_000)
+        );
+        let e = check_xml_depth(&deep, "t.xml", &DEFAULT_LIMITS).unwrap_err();
+        assert!(e.message.contains("more than 128 levels"), "{e}");
+        let ok = "<?xml version='1.0'?><!-- <x><y> --><a><b/><c><![CDATA[<z>]]></c></a>";
+        assert!(check_xml_depth(ok, "t.xml", &limits_depth(2)).is_ok());
+        assert!(check_xml_depth("<a><b><c/></b></a>", "t.xml", &limits_depth(1)).is_err());
+    }
+
+    fn limits_depth(max_depth: usize) -> Limits {
+        Limits {
+            max_depth,
+            ..DEFAULT_LIMITS
+        }
     }
 
     #[test]

@@ -158,6 +158,32 @@ fn check_len(v: &Option<Vec<f64>>, n: usize, name: &str) -> Result<()> {
     Ok(())
 }
 
+/// Limits a user cannot have meant: a rate bound ≤ 0 (|q̇| ≤ −1 holds nowhere),
+/// q_min > q_max (an empty range), named by field and joint.
+pub fn check_meaning(limits: &Limits) -> Result<()> {
+    for (name, v) in [
+        ("qd_max", &limits.qd_max),
+        ("qdd_max", &limits.qdd_max),
+        ("jerk_max", &limits.jerk_max),
+    ] {
+        if let Some(j) = v.as_ref().and_then(|v| v.iter().position(|x| *x <= 0.0)) {
+            let x = v.as_ref().map_or(0.0, |v| v[j]);
+            return Err(input(format!(
+                "limits {name}[{j}] = {x} must be > 0 (a bound on |value|)"
+            )));
+        }
+    }
+    if let (Some(lo), Some(hi)) = (&limits.q_min, &limits.q_max) {
+        if let Some(j) = lo.iter().zip(hi).position(|(a, b)| a > b) {
+            return Err(input(format!(
+                "limits q_min[{j}] = {} > q_max[{j}] = {}: the range is empty",
+                lo[j], hi[j]
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// Every violation of `limits`, ordered by joint, segment, quantity.
 pub fn check(sp: &Spline, limits: &Limits) -> Result<Vec<Violation>> {
     let n = sp.n_joints();
@@ -166,6 +192,7 @@ pub fn check(sp: &Spline, limits: &Limits) -> Result<Vec<Violation>> {
     check_len(&limits.qd_max, n, "qd_max")?;
     check_len(&limits.qdd_max, n, "qdd_max")?;
     check_len(&limits.jerk_max, n, "jerk_max")?;
+    check_meaning(limits)?;
     let mut out = Vec::new();
     for j in 0..n {
         for m in 0..sp.n_segments() {

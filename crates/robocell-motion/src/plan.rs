@@ -30,6 +30,9 @@ use crate::limits::Limits;
 use crate::spline::{family_spec, Spline, SplineSpec};
 use crate::time_scaling::{scale_to_limits, ScaleMode};
 
+/// Most samples a plan may ask for (`samples:`; docs/limits.md).
+pub const MAX_PLAN_SAMPLES: usize = 1_000_000;
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Ends {
@@ -350,6 +353,19 @@ fn plan_document(doc: &Document) -> Result<Plan> {
             doc,
             "samples",
             format!("samples = {samples}; need at least 2"),
+        ));
+    }
+    if samples > MAX_PLAN_SAMPLES {
+        return Err(doc_err(
+            doc,
+            "samples",
+            format!(
+                "samples = {samples} would need {} MB of samples; the limit is {MAX_PLAN_SAMPLES}",
+                samples
+                    .saturating_mul(joints.len().max(1))
+                    .saturating_mul(32)
+                    / 1_000_000
+            ),
         ));
     }
     Ok(Plan {

@@ -25,6 +25,34 @@
 
 use nalgebra::DMatrix;
 
+/// Most segments of one spline: the coefficients are solved as one dense system
+/// (about (5·segments)² numbers), 1000 segments take 200 MB (docs/limits.md).
+pub const MAX_SEGMENTS: usize = 1000;
+/// Highest polynomial degree of a segment.
+pub const MAX_DEGREE: usize = 15;
+/// Largest knot time magnitude, s.
+pub const MAX_TIME_S: f64 = 1e9;
+
+/// Refuse a spline whose dense system would be too large, before it is allocated.
+fn check_size(degrees: &[usize]) -> Result<()> {
+    if let Some((i, d)) = degrees.iter().enumerate().find(|(_, d)| **d > MAX_DEGREE) {
+        return Err(input(format!(
+            "degrees[{i}] = {d}; the highest degree is {MAX_DEGREE}"
+        )));
+    }
+    let m = degrees.len();
+    if m > MAX_SEGMENTS {
+        let nu: usize = degrees.iter().map(|d| d + 1).sum();
+        return Err(input(format!(
+            "{m} segments ({} knots) would need a dense {nu} × {nu} system ({} MB); \
+             the limit is {MAX_SEGMENTS} segments",
+            m + 1,
+            nu.saturating_mul(nu).saturating_mul(8) / 1_000_000
+        )));
+    }
+    Ok(())
+}
+
 use crate::error::{input, MotionError, Result};
 use crate::poly;
 
@@ -91,7 +119,7 @@ impl SplineSpec {
             .map_or(0, Vec::len)
     }
 
-    /// Check shapes, finiteness and ordering; names the offending entry.
+    /// Check shapes, finiteness, sizes and ordering; names the offending entry.
     pub fn validate(&self) -> Result<()> {
         let m = self.degrees.len();
         if m == 0 {
@@ -99,6 +127,7 @@ impl SplineSpec {
                 "a spline needs at least one segment (degrees is empty)",
             ));
         }
+        check_size(&self.degrees)?;
         if self.times.len() != m + 1 {
             return Err(input(format!(
                 "times has {} values, {m} segments need {} knot times",
@@ -116,6 +145,12 @@ impl SplineSpec {
         for (i, t) in self.times.iter().enumerate() {
             if !t.is_finite() {
                 return Err(input(format!("times[{i}] is {t}, must be finite")));
+            }
+            if t.abs() > MAX_TIME_S {
+                return Err(input(format!(
+                    "times[{i}] = {t:e} s is beyond ±{MAX_TIME_S:e} s (about 32 years); \
+                     knot times are seconds of one motion"
+                )));
             }
             if i > 0 && *t <= self.times[i - 1] {
                 return Err(input(format!(

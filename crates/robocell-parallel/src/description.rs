@@ -46,6 +46,9 @@ use crate::motion::quintic_law;
 use crate::orientation::Orientation;
 use crate::platform::{JointCone, NPod, Pose};
 
+/// Most samples of a motion on the quintic law (`dt` over the motion; docs/limits.md).
+pub const MAX_MOTION_SAMPLES: usize = 1_000_000;
+
 #[derive(Debug, Clone, Copy, Deserialize, JsonSchema)]
 #[serde(rename_all = "lowercase")]
 enum LengthUnit {
@@ -495,6 +498,19 @@ pub fn motion_from_doc(doc: &Document) -> Result<MotionTable> {
             if !(dt > 0.0) {
                 return Err(doc
                     .error_at("dt", format!("dt = {dt} s must be > 0"))
+                    .into());
+            }
+            let span = rows.last().map_or(0.0, |r| r.0) - rows[0].0;
+            let needed = (span / dt).ceil() + 1.0;
+            if needed > MAX_MOTION_SAMPLES as f64 {
+                return Err(doc
+                    .error_at(
+                        "dt",
+                        format!(
+                            "dt = {dt:e} s over {span} s would need {needed:e} samples; \
+                             the limit is {MAX_MOTION_SAMPLES} (use a larger dt)"
+                        ),
+                    )
                     .into());
             }
             quintic_law(&rows, dt).map_err(|e| doc.error_at("points", e.to_string()))?

@@ -20,7 +20,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::error::Result;
+use crate::error::{ParallelError, Result};
 use crate::platform::{JointCone, NPod, Pose};
 
 fn on_circle(r: f64, deg: f64) -> Vector3<f64> {
@@ -101,8 +101,16 @@ pub fn three_three(l: &Layout) -> Result<NPod> {
     build("3-3", l, base, plat)
 }
 
+/// Most legs of a generated n-pod (docs/limits.md); real platforms have 3 to 12.
+pub const MAX_LEGS: usize = 1000;
+
 /// General n-pod: n ≥ 3 legs, alternating twist in degrees.
 pub fn npod(l: &Layout, legs: usize, twist_deg: f64) -> Result<NPod> {
+    if legs > MAX_LEGS {
+        return Err(ParallelError::Input(format!(
+            "an n-pod of {legs} legs is refused before it is built; the limit is {MAX_LEGS} legs"
+        )));
+    }
     let mut base = Vec::with_capacity(legs);
     let mut plat = Vec::with_capacity(legs);
     for i in 0..legs {

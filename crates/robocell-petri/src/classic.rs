@@ -7,8 +7,23 @@
 //! - a producer/consumer bounded buffer of capacity k (places as complementary pairs);
 //! - a k-machine cell: one robot loads and unloads k machines in any order.
 
-use crate::error::Result;
+use crate::error::{PetriError, Result};
 use crate::net::{ArcKind, Net, NetBuilder};
+
+/// Largest size parameter of a generated net (docs/limits.md): 100 000 machines,
+/// philosophers or processes already give nets of several hundred thousand nodes.
+pub const MAX_CLASSIC_SIZE: usize = 100_000;
+
+/// Refuse a size before any node is allocated, with the places it would need.
+fn check_size(what: &str, n: usize, places_each: usize) -> Result<()> {
+    if n > MAX_CLASSIC_SIZE {
+        return Err(PetriError::Input(format!(
+            "{what} of size {n} would need {} places; the limit is size {MAX_CLASSIC_SIZE}",
+            n.saturating_mul(places_each)
+        )));
+    }
+    Ok(())
+}
 
 fn arcs(b: &mut NetBuilder, t: &str, inputs: &[&str], outputs: &[&str]) -> Result<()> {
     for p in inputs {
@@ -22,6 +37,7 @@ fn arcs(b: &mut NetBuilder, t: &str, inputs: &[&str], outputs: &[&str]) -> Resul
 
 /// Dining philosophers with n ≥ 2 seats (left fork first).
 pub fn dining_philosophers(n: usize) -> Result<Net> {
+    check_size("dining philosophers", n, 4)?;
     let mut b = NetBuilder::new(format!("philosophers_{n}"));
     b.describe(format!(
         "{n} dining philosophers; each takes the left fork, then the right one"
@@ -55,6 +71,7 @@ pub fn dining_philosophers(n: usize) -> Result<Net> {
 
 /// Mutual exclusion of n processes (idle_i, crit_i, one lock).
 pub fn mutex(n: usize) -> Result<Net> {
+    check_size("a mutex", n, 3)?;
     let mut b = NetBuilder::new(format!("mutex_{n}"));
     b.describe(format!("{n} processes share one critical section"));
     b.place("lock", 1)?;
@@ -81,6 +98,7 @@ pub fn mutex(n: usize) -> Result<Net> {
 
 /// Producer/consumer with a buffer of k slots (`full` + `empty` = k).
 pub fn bounded_buffer(k: u32) -> Result<Net> {
+    check_size("a bounded buffer", k as usize, 2)?;
     let mut b = NetBuilder::new(format!("buffer_{k}"));
     b.describe(format!("one producer, one consumer, a buffer of {k} slots"));
     b.place("ready_to_produce", 1)?;
@@ -114,6 +132,7 @@ pub fn bounded_buffer(k: u32) -> Result<Net> {
 /// the unbounded input and loads machine i), finish_i, unload_i (robot puts the part
 /// into the output). Reachable markings: 2·3^k − 2^k… (counted by the tests).
 pub fn k_machine_cell(k: usize, load_s: f64, process_s: f64, unload_s: f64) -> Result<Net> {
+    check_size("a machine cell", k, 3)?;
     let mut b = NetBuilder::new(format!("cell_{k}_machines"));
     b.describe(format!("one robot serving {k} machines in any order"));
     b.place("robot_free", 1)?;

@@ -204,21 +204,25 @@ pub fn place_transition_incidence(net: &Net) -> Vec<Vec<i64>> {
 
 /// Minimal-support P-semiflows of the net (one entry per place).
 pub fn p_invariants(net: &Net) -> Result<Vec<Vec<i64>>> {
+    net.check_dense("P-semiflows")?;
     semiflows(&place_transition_incidence(net), 200_000)
 }
 
 /// Minimal-support T-semiflows of the net (one entry per transition).
 pub fn t_invariants(net: &Net) -> Result<Vec<Vec<i64>>> {
+    net.check_dense("T-semiflows")?;
     semiflows(&net.incidence_matrix(), 200_000)
 }
 
 /// Rational basis of all P-invariants (signs allowed).
 pub fn p_invariant_basis(net: &Net) -> Result<Vec<Vec<i64>>> {
+    net.check_dense("the P-invariant basis")?;
     rational_basis(&place_transition_incidence(net))
 }
 
 /// Rational basis of all T-invariants (signs allowed).
 pub fn t_invariant_basis(net: &Net) -> Result<Vec<Vec<i64>>> {
+    net.check_dense("the T-invariant basis")?;
     rational_basis(&net.incidence_matrix())
 }
 

@@ -14,6 +14,10 @@ use std::collections::HashMap;
 
 use crate::error::{PetriError, Result};
 
+/// Most entries of a dense transitions × places matrix (incidence, invariants):
+/// 16 million, 128 MB of `i64` per copy (docs/limits.md).
+pub const MAX_DENSE_ENTRIES: usize = 16_000_000;
+
 /// A marking μ: token count per place, in the order of [`Net::places`].
 pub type Marking = Vec<u32>;
 
@@ -483,6 +487,21 @@ impl Net {
     /// H: rows transitions, columns places, H[t][p] = H(p, t).
     pub fn output_matrix(&self) -> Vec<Vec<i64>> {
         self.matrix(|t| &t.outputs)
+    }
+
+    /// Refuse a dense transitions × places matrix larger than [`MAX_DENSE_ENTRIES`]
+    /// before it is allocated (`what` names the analysis that needs it).
+    pub fn check_dense(&self, what: &str) -> Result<()> {
+        let (t, p) = (self.transitions.len(), self.places.len());
+        let entries = t.saturating_mul(p);
+        if entries > MAX_DENSE_ENTRIES {
+            return Err(PetriError::Input(format!(
+                "{what} needs a dense {t} × {p} matrix ({entries} entries, {} MB); \
+                 the limit is {MAX_DENSE_ENTRIES} entries (docs/limits.md)",
+                entries.saturating_mul(8) / 1_000_000
+            )));
+        }
+        Ok(())
     }
 
     /// C = H − F: rows transitions, columns places (the textbook's T×P orientation).

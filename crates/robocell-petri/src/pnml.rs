@@ -85,29 +85,52 @@ fn parse_count(s: &str) -> std::result::Result<u64, String> {
         let mut total = 0u64;
         for pair in parts.chunks(2) {
             let v = pair.get(1).copied().unwrap_or(pair[0]);
-            total += parse_count(v)?;
+            total = total.checked_add(parse_count(v)?).ok_or_else(|| {
+                format!(
+                    "the counts of `{}` add up to too many tokens",
+                    robocell_doc::clip(s)
+                )
+            })?;
         }
         return Ok(total);
     }
     s.parse::<u64>().map_err(|_| {
-        if s.parse::<f64>().is_ok() || s.starts_with('-') {
-            format!("`{s}` is not a non-negative integer")
+        if s.bytes().all(|c| c.is_ascii_digit()) {
+            format!(
+                "`{}` is too large (at most {})",
+                robocell_doc::clip(s),
+                u64::MAX
+            )
+        } else if s.parse::<f64>().is_ok() || s.starts_with('-') {
+            format!("`{}` is not a non-negative integer", robocell_doc::clip(s))
         } else {
-            format!("`{s}` is not a number")
+            format!("`{}` is not a number", robocell_doc::clip(s))
         }
     })
 }
 
 /// Parse PNML text (`file` names it in messages).
 pub fn parse(text: &str, file: &str) -> Result<Net> {
-    let doc = roxmltree::Document::parse(text).map_err(|e| {
+    // Bounded like every robocell file (docs/limits.md): depth scanned first (the tree
+    // builder recurses), a node budget, and no DTD (so no entity expansion, no XXE).
+    let limits = robocell_doc::DEFAULT_LIMITS;
+    robocell_doc::check_no_nul(text, file)?;
+    robocell_doc::check_xml_depth(text, file, &limits)?;
+    let options = roxmltree::ParsingOptions {
+        allow_dtd: false,
+        nodes_limit: u32::try_from(limits.max_nodes).unwrap_or(u32::MAX),
+    };
+    let doc = roxmltree::Document::parse_with_options(text, options).map_err(|e| {
         let p = e.pos();
         PetriError::Doc(DocError {
             file: file.to_string(),
             line: Some(p.row as usize),
             column: Some(p.col as usize),
             path: String::new(),
-            message: format!("not well-formed XML: {e}"),
+            message: format!(
+                "not well-formed XML: {}",
+                robocell_doc::clip_quoted(&e.to_string())
+            ),
         })
     })?;
     let root = doc.root_element();
@@ -340,9 +363,7 @@ fn tool_block<'a, 'i>(n: roxmltree::Node<'a, 'i>) -> Option<roxmltree::Node<'a, 
 /// Read a `.pnml` file.
 pub fn read(path: &Path) -> Result<Net> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        PetriError::Doc(DocError::file(&name, format!("cannot read the file: {e}")))
-    })?;
+    let text = robocell_doc::read_text(path, &robocell_doc::DEFAULT_LIMITS)?;
     parse(&text, &name)
 }
 

@@ -177,8 +177,9 @@ impl PetriNet {
             "cell" if n >= 1 => c::k_machine_cell(n, load_s, process_s, unload_s),
             _ => {
                 return Err(errors::input(format!(
-                    "unknown classic net `{kind}` with n = {n}; expected philosophers (n ≥ 2), \
-                     mutex, buffer or cell (n ≥ 1)"
+                    "unknown classic net `{}` with n = {n}; expected philosophers (n ≥ 2), \
+                     mutex, buffer or cell (n ≥ 1)",
+                    robocell_doc::clip(kind)
                 )))
             }
         }
@@ -224,12 +225,15 @@ impl PetriNet {
     }
 
     /// (F, H, C) as T×P integer matrices (rows transitions, columns places).
-    fn matrices(&self) -> Matrices {
-        (
+    fn matrices(&self) -> PyResult<Matrices> {
+        self.net
+            .check_dense("the F, H, C matrices")
+            .map_err(to_py)?;
+        Ok((
             self.net.input_matrix(),
             self.net.output_matrix(),
             self.net.incidence_matrix(),
-        )
+        ))
     }
 
     /// Is the net a marked graph (timed event graph)?

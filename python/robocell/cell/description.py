@@ -22,6 +22,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError, model_validator
 
 from robocell import _native
+from robocell._reader import clip, read_text
 from robocell.errors import ModelError
 
 Direction = Literal["+X", "-X", "+Y", "-Y", "+Z", "-Z"]
@@ -411,11 +412,8 @@ def _leaf_types(ann: Any) -> list[Any]:
 def load_cell(path: str | PathLike[str]) -> LoadedCell:
     """Read and validate a cell file."""
     p = Path(path)
-    try:
-        text = p.read_text()
-    except OSError as err:
-        raise ModelError(f"{p}: cannot read the file: {err.strerror}", file=str(p)) from None
-    return parse_cell(text, str(p), p.parent)
+    text, name = read_text(p, "cell file")
+    return parse_cell(text, name, p.parent)
 
 
 def check_references(lc: LoadedCell) -> None:
@@ -429,6 +427,8 @@ def check_references(lc: LoadedCell) -> None:
                 f"equipment[{i}].id", f"duplicate equipment id `{e.id}` (first at equipment[{ids[e.id]}])"
             )
         ids[e.id] = i
+    _check_places(lc)
+    _check_robot_models(lc)
     known = ", ".join(ids)
     for k, m in enumerate(c.route):
         if m not in ids:
@@ -464,6 +464,40 @@ def check_references(lc: LoadedCell) -> None:
         raise lc.error("scene", "the one_gripper_storage scene needs `storage` positions")
     _check_grippers(lc, ids)
     _check_zone_groups(lc)
+
+
+def _check_places(lc: LoadedCell) -> None:
+    """Two pieces of equipment cannot stand at the same place (same frame origin)."""
+    seen: dict[tuple[float, float, float], int] = {}
+    for i, e in enumerate(lc.cell.equipment):
+        key = tuple(round(v, 9) for v in e.frame.xyz)
+        if key in seen:
+            j = seen[key]
+            raise lc.error(
+                f"equipment[{i}].frame.xyz",
+                f"`{e.id}` stands at the same place as `{lc.cell.equipment[j].id}` (equipment[{j}]); "
+                "every piece of equipment needs its own place",
+            )
+        seen[key] = i  # type: ignore[index]
+
+
+def _check_robot_models(lc: LoadedCell) -> None:
+    """Each robot's ``model`` names a zoo robot or a robot file beside the cell file."""
+    from robocell import models
+
+    specs = [("robot", lc.cell.robot)] if lc.cell.robot is not None else []
+    specs += [(f"robots[{i}]", r) for i, r in enumerate(lc.cell.robots or [])]
+    for where, spec in specs:
+        if spec is None:
+            continue
+        model = spec.model
+        if Path(model).suffix:
+            if not (lc.base_dir / model).is_file():
+                raise lc.error(
+                    f"{where}.model", f"no robot file `{clip(model)}` (paths are relative to the cell file's folder)"
+                )
+        elif model not in models.names():
+            raise lc.error(f"{where}.model", f"no robot `{clip(model)}` in the zoo; known: {', '.join(models.names())}")
 
 
 def _check_grippers(lc: LoadedCell, ids: dict[str, int]) -> None:

@@ -36,17 +36,23 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument("--samples", action="store_true", help="with --json: include the time series")
     p.add_argument("--plot", metavar="OUT", help="plot F_i(t) with the limits (SVG/PNG)")
     p.add_argument("--json", action="store_true", help="JSON on stdout")
+    p.add_argument(
+        "--max-samples",
+        type=int,
+        default=None,
+        help="most samples of the motion (default 1000000; docs/limits.md)",
+    )
     p.add_argument("--no-fail", action="store_true", help="exit 0 even when an effort limit is exceeded")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     import robocell
-    from robocell.dynamics.motion_file import read_motion
+    from robocell.dynamics.motion_file import MAX_SAMPLES, read_motion
     from robocell.dynamics.results import Payload
 
     robot = robocell.Robot.load(args.robot)
-    motion = read_motion(args.motion, list(robot.prismatic))
+    motion = read_motion(args.motion, list(robot.prismatic), args.max_samples or MAX_SAMPLES)
     payload: Any = motion.payload
     if args.payload_mass is not None:
         com = parse_floats(args.payload_com, "--payload-com") if args.payload_com else [0.0, 0.0, 0.0]

@@ -14,8 +14,6 @@ Path files:
 from __future__ import annotations
 
 import argparse
-import csv
-import json
 import math
 from pathlib import Path
 from typing import Any
@@ -23,6 +21,7 @@ from typing import Any
 import numpy as np
 
 from robocell import _native
+from robocell._reader import Doc, clip, read_document, read_table
 from robocell.cli._common import print_json
 from robocell.errors import InputError
 
@@ -50,6 +49,9 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         default="spline",
         help="joint law for the deviation",
     )
+    p.add_argument(
+        "--max-samples", type=int, default=MAX_PATH_SAMPLES, help="most poses of the path (docs/limits.md)"
+    )
     p.add_argument("--jump", type=float, default=0.5, help="joint step reported as a jump (rad or m)")
     p.add_argument("--plot", metavar="OUT", help="plot joints vs time and the deviation (SVG/PNG)")
     p.add_argument("--json", action="store_true")
@@ -71,90 +73,124 @@ def _pose(vals: list[float], conv: str, deg: bool, scale: float, what: str) -> n
     return T
 
 
-def read_csv(path: Path, conv: str, deg: bool, mm: bool) -> tuple[np.ndarray, np.ndarray, Any]:
-    with path.open(newline="") as f:
-        rows = list(csv.reader(f))
-    if not rows:
-        raise InputError(f"{path}: empty path file")
-    header = [h.strip().lower() for h in rows[0]]
+#: Most poses of one path (every pose is one IK solve); raise with ``--max-samples``.
+MAX_PATH_SAMPLES = 100_000
+_PATH_FIELDS = ("units", "angles", "q0", "poses", "segments")
+_POSE_FIELDS = ("t", "xyz", "angles")
+_SEGMENT_FIELDS = ("type", "from", "to", "via", "duration", "samples", "law")
+
+
+def read_csv(
+    path: Path, conv: str, deg: bool, mm: bool, max_samples: int = MAX_PATH_SAMPLES
+) -> tuple[np.ndarray, np.ndarray, Any]:
+    table = read_table(path, "path file")
+    header = [h.lower() for h in table.header]
+    names = ANGLE_NAMES[conv]
     need = ["t", "x", "y", "z"]
     if not all(h in header for h in need):
-        raise InputError(
-            f"{path}:1: the header must name t,x,y,z (and optionally {','.join(ANGLE_NAMES[conv])})"
-        )
-    names = ANGLE_NAMES[conv]
+        raise table.error(1, f"the header must name t,x,y,z (and optionally {','.join(names)})")
     has_angles = all(n in header for n in names)
+    known = need + list(names)
+    extra = [h for h in header if h not in known]
+    if extra:
+        raise table.error(1, f"unknown column `{clip(extra[0])}`; valid columns: {', '.join(known)}")
+    if len(table.rows) > max_samples:
+        raise table.error(None, f"{len(table.rows)} poses, more than the limit of {max_samples} (--max-samples)")
     ts, poses = [], []
-    for ln, row in enumerate(rows[1:], start=2):
-        if not any(c.strip() for c in row):
-            continue
-        try:
-            rec = {h: float(row[i]) for i, h in enumerate(header) if i < len(row) and row[i].strip()}
-        except ValueError:
-            raise InputError(f"{path}:{ln}: `{','.join(row)}` has a value that is not a number") from None
-        missing = [h for h in need + (list(names) if has_angles else []) if h not in rec]
-        if missing:
-            raise InputError(f"{path}:{ln}: missing {', '.join(missing)}")
+    for ln, row in table.rows:
+        rec = dict(zip(header, row))
         vals = [rec["x"], rec["y"], rec["z"]] + ([rec[n] for n in names] if has_angles else [])
         ts.append(rec["t"])
         poses.append(_pose(vals, conv, deg, 1e-3 if mm else 1.0, f"{path}:{ln}"))
     if len(ts) < 2:
-        raise InputError(f"{path}: a path needs at least two poses")
+        raise table.error(None, "a path needs at least two poses")
     return np.asarray(ts), np.asarray(poses), None
 
 
-def read_yaml(path: Path) -> tuple[np.ndarray, np.ndarray, Any]:
-    doc = json.loads(_native.parse_document(path.read_text(), str(path)))
-    if not isinstance(doc, dict):
-        raise InputError(f"{path}: the path file must be a mapping with `poses` or `segments`")
-    units = doc.get("units", {}) or {}
-    scale = {"m": 1.0, "mm": 1e-3}.get(units.get("length", "m"))
-    angle = units.get("angle", "rad")
-    if scale is None or angle not in ("rad", "deg"):
-        raise InputError(f"{path}: at `units`: length must be m or mm, angle rad or deg")
-    deg = angle == "deg"
-    conv = doc.get("angles", "rpy")
-    if conv not in ANGLE_NAMES:
-        raise InputError(f"{path}: at `angles`: `{conv}` is not one of rpy, zxz, zyz")
-    q0 = doc.get("q0")
-    if "poses" in doc:
-        ts, poses = [], []
-        for i, p in enumerate(doc["poses"]):
-            where = f"{path}: at `poses[{i}]`"
-            if not isinstance(p, dict) or "t" not in p or "xyz" not in p:
-                raise InputError(f"{where}: each pose needs t and xyz (and optionally angles)")
-            ts.append(float(p["t"]))
-            poses.append(_pose(list(p["xyz"]) + list(p.get("angles", [])), conv, deg, scale, where))
-        return np.asarray(ts), np.asarray(poses), q0
-    if "segments" in doc:
-        ts_all: list[float] = []
-        poses_all: list[np.ndarray] = []
-        t_off = 0.0
-        for i, s in enumerate(doc["segments"]):
-            where = f"{path}: at `segments[{i}]`"
-            try:
-                kind = s.get("type", "line")
-                a = _pose(list(s["from"]), conv, deg, scale, where)
-                b = _pose(list(s["to"]), conv, deg, scale, where)
-                dur, n, law = float(s["duration"]), int(s.get("samples", 21)), s.get("law", "cosine")
-            except (KeyError, TypeError, AttributeError):
-                raise InputError(f"{where}: a segment needs from, to, duration (and samples, law)") from None
-            if kind == "line":
-                t, p = _native.ik_line(a, b, dur, n, law)
-            elif kind == "arc":
-                if "via" not in s:
-                    raise InputError(f"{where}: an arc needs via: [x, y, z]")
-                via = [float(v) * scale for v in s["via"]]
-                t, p = _native.ik_arc(a, via, b, dur, n, law)
-            else:
-                raise InputError(f"{where}.type: `{kind}` is not line or arc")
-            tt = np.asarray(t) + t_off
-            start = 1 if ts_all else 0
-            ts_all.extend(tt[start:].tolist())
-            poses_all.extend(list(np.asarray(p)[start:]))
-            t_off = ts_all[-1]
-        return np.asarray(ts_all), np.asarray(poses_all), q0
-    raise InputError(f"{path}: give `poses` or `segments`")
+def read_yaml(path: Path, max_samples: int = MAX_PATH_SAMPLES) -> tuple[np.ndarray, np.ndarray, Any]:
+    doc = read_document(path, "path file")
+    top = doc.value
+    if not isinstance(top, dict):
+        raise doc.error("", "the path file must be a mapping with `poses` or `segments`")
+    doc.mapping("", top, _PATH_FIELDS)
+    units = doc.mapping("units", top.get("units") or {}, ("length", "angle"))
+    length = doc.choice("units.length", units.get("length", "m"), ("m", "mm"))
+    angle = doc.choice("units.angle", units.get("angle", "rad"), ("rad", "deg"))
+    scale, deg = (1e-3 if length == "mm" else 1.0), angle == "deg"
+    conv = doc.choice("angles", top.get("angles", "rpy"), tuple(ANGLE_NAMES))
+    q0 = doc.numbers("q0", top["q0"]) if top.get("q0") is not None else None
+    if "poses" in top and "segments" in top:
+        raise doc.error("segments", "give `poses` or `segments`, not both")
+    if "poses" in top:
+        ts, poses = _poses(doc, top["poses"], conv, deg, scale, max_samples)
+    elif "segments" in top:
+        ts, poses = _segments(doc, top["segments"], conv, deg, scale, max_samples)
+    else:
+        raise doc.error("", "give `poses` or `segments`")
+    if len(ts) < 2:
+        raise doc.error("poses" if "poses" in top else "segments", "a path needs at least two poses")
+    bad = np.flatnonzero(np.diff(ts) <= 0)
+    if bad.size and "poses" in top:
+        i = int(bad[0]) + 1
+        raise doc.error(f"poses[{i}].t", f"times must increase: t = {ts[i]:g} s after {ts[i - 1]:g} s")
+    return ts, poses, q0
+
+
+def _poses(doc: Doc, raw: Any, conv: str, deg: bool, scale: float, max_samples: int) -> tuple[np.ndarray, np.ndarray]:
+    if not isinstance(raw, list):
+        raise doc.error("poses", "expected a list of poses {t, xyz, angles}")
+    if len(raw) > max_samples:
+        raise doc.error("poses", f"{len(raw)} poses, more than the limit of {max_samples} (--max-samples)")
+    ts, poses = [], []
+    for i, p in enumerate(raw):
+        where = f"poses[{i}]"
+        doc.mapping(where, p, _POSE_FIELDS, required=("t", "xyz"))
+        ts.append(doc.number(f"{where}.t", p["t"]))
+        xyz = doc.numbers(f"{where}.xyz", p["xyz"], 3)
+        ang = doc.numbers(f"{where}.angles", p["angles"], 3) if "angles" in p else []
+        poses.append(_pose(xyz + ang, conv, deg, scale, f"{doc.file}: at `{where}`"))
+    return np.asarray(ts), np.asarray(poses)
+
+
+def _segments(
+    doc: Doc, raw: Any, conv: str, deg: bool, scale: float, max_samples: int
+) -> tuple[np.ndarray, np.ndarray]:
+    if not isinstance(raw, list):
+        raise doc.error("segments", "expected a list of segments {type, from, to, duration, samples, law}")
+    ts_all: list[float] = []
+    poses_all: list[np.ndarray] = []
+    t_off = 0.0
+    for i, s in enumerate(raw):
+        where = f"segments[{i}]"
+        doc.mapping(where, s, _SEGMENT_FIELDS, required=("from", "to", "duration"))
+        kind = doc.choice(f"{where}.type", s.get("type", "line"), ("line", "arc"))
+        a = _pose(_six_or_three(doc, f"{where}.from", s["from"]), conv, deg, scale, f"{doc.file}: at `{where}.from`")
+        b = _pose(_six_or_three(doc, f"{where}.to", s["to"]), conv, deg, scale, f"{doc.file}: at `{where}.to`")
+        dur = doc.number(f"{where}.duration", s["duration"], positive=True)
+        n = doc.count(f"{where}.samples", s.get("samples", 21), 2, max_samples, "raise it with --max-samples")
+        if len(ts_all) + n > max_samples:
+            raise doc.error(f"{where}.samples", f"the path would have more than {max_samples} poses (--max-samples)")
+        law = doc.choice(f"{where}.law", s.get("law", "cosine"), ("linear", "cosine"))
+        if kind == "line":
+            t, p = _native.ik_line(a, b, dur, n, law)
+        else:
+            if "via" not in s:
+                raise doc.error(where, "an arc needs via: [x, y, z]")
+            via = [v * scale for v in doc.numbers(f"{where}.via", s["via"], 3)]
+            t, p = _native.ik_arc(a, via, b, dur, n, law)
+        tt = np.asarray(t) + t_off
+        start = 1 if ts_all else 0
+        ts_all.extend(tt[start:].tolist())
+        poses_all.extend(list(np.asarray(p)[start:]))
+        t_off = ts_all[-1]
+    return np.asarray(ts_all), np.asarray(poses_all)
+
+
+def _six_or_three(doc: Doc, path: str, raw: Any) -> list[float]:
+    vals = doc.numbers(path, raw)
+    if len(vals) not in (3, 6):
+        raise doc.error(path, f"give x,y,z or x,y,z,a,b,c, got {len(vals)} values")
+    return vals
 
 
 def run(args: argparse.Namespace) -> int:
@@ -165,13 +201,16 @@ def run(args: argparse.Namespace) -> int:
     if not path.exists():
         raise InputError(f"{path}: no such path file")
     if path.suffix.lower() == ".csv":
-        t, poses, q0 = read_csv(path, args.angles or "rpy", args.deg, args.mm)
+        t, poses, q0 = read_csv(path, args.angles or "rpy", args.deg, args.mm, args.max_samples)
     elif path.suffix.lower() in (".yaml", ".yml", ".json"):
-        t, poses, q0 = read_yaml(path)
+        t, poses, q0 = read_yaml(path, args.max_samples)
     else:
         raise InputError(f"{path}: path files are .csv, .yaml, .yml or .json")
     if args.q0 is not None:
-        q0 = [float(v) for v in args.q0.replace(",", " ").split()]
+        try:
+            q0 = [float(v) for v in args.q0.replace(",", " ").split()]
+        except ValueError:
+            raise InputError(f"--q0: `{clip(args.q0)}` is not a comma-separated list of numbers") from None
     tr = robot.track(poses, t, q0, jump_threshold=args.jump)
     dev = robot.path_deviation(tr.t, tr.q, poses[:, :3, 3], law=args.law) if len(t) >= 2 else None
     record = {

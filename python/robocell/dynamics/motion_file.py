@@ -31,8 +31,6 @@ Without them q̇ and q̈ are central differences (second order, one-sided at the
 
 from __future__ import annotations
 
-import csv
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -40,7 +38,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from robocell import _native
+from robocell._reader import Doc, clip, read_document, read_table
 from robocell.dynamics.results import Payload
 from robocell.errors import InputError
 
@@ -66,8 +64,15 @@ def quintic(q0: Any, q1: Any, T: float, samples: int = 201) -> SampledMotion:
         raise InputError(f"q0 has {a0.size} values, q1 has {a1.size}")
     if not (np.isfinite(T) and T > 0):
         raise InputError(f"T must be > 0 s, got {T}")
+    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)):
+        raise InputError(f"samples must be a whole number ≥ 2, got {clip(repr(samples))}")
     if samples < 2:
         raise InputError(f"samples must be ≥ 2, got {samples}")
+    if samples > MAX_SAMPLES:
+        raise InputError(
+            f"samples = {clip(samples)} is too large: {int(samples) * len(a0) * 4 * 8} bytes of samples "
+            f"would be needed; the limit is {MAX_SAMPLES} samples"
+        )
     t = np.linspace(0.0, T, samples)
     s = (t / T)[:, None]
     d = (a1 - a0)[None, :]
@@ -86,25 +91,24 @@ def differentiate(t: Array, q: Array) -> tuple[Array, Array]:
     return qd, qdd
 
 
-def _check_rows(name: str, a: Array, rows: int, n: int | None, where: str) -> None:
-    if a.ndim != 2 or a.shape[0] != rows or (n is not None and a.shape[1] != n):
-        want = f"({rows}, {n})" if n is not None else f"({rows}, n)"
-        raise InputError(f"{where}: at `{name}`: expected shape {want}, got {a.shape}")
-    if not np.all(np.isfinite(a)):
-        raise InputError(f"{where}: at `{name}`: values must be finite")
+#: Most samples of one motion (a quintic's ``samples``, a samples file's rows); raise
+#: it with ``max_samples`` (``robocell dyn --max-samples``).
+MAX_SAMPLES = 1_000_000
+
+_FIELDS = {
+    "quintic": ("type", "units", "q0", "q1", "T", "samples", "payload"),
+    "samples": ("type", "units", "t", "q", "qd", "qdd", "payload"),
+}
+_UNITS = ("angle", "length")
 
 
-def _scale(
-    units: dict[str, Any], prismatic: list[bool] | None, n: int, where: str, field: str = "q"
-) -> Array:
+def _scale(doc: Doc, units: Any, prismatic: list[bool] | None, n: int, field: str) -> Array:
+    """Per-joint factor to SI from the file's ``units`` (rad/deg for revolute, m/mm for prismatic)."""
     if prismatic is not None and n != len(prismatic):
-        raise InputError(
-            f"{where}: at `{field}`: has {n} joint values, the robot has {len(prismatic)} joints"
-        )
-    angle = units.get("angle", "rad")
-    length = units.get("length", "m")
-    if angle not in ("rad", "deg") or length not in ("m", "mm"):
-        raise InputError(f"{where}: at `units`: angle must be rad or deg, length m or mm")
+        raise doc.error(field, f"has {n} joint values, the robot has {len(prismatic)} joints")
+    u = doc.mapping("units", units, _UNITS) if units is not None else {}
+    angle = doc.choice("units.angle", u.get("angle", "rad"), ("rad", "deg"))
+    length = doc.choice("units.length", u.get("length", "m"), ("m", "mm"))
     a = np.pi / 180 if angle == "deg" else 1.0
     ln = 1e-3 if length == "mm" else 1.0
     if prismatic is None:
@@ -112,68 +116,89 @@ def _scale(
     return np.array([ln if p else a for p in prismatic])
 
 
-def read_motion(path: str | Path, prismatic: list[bool] | None = None) -> SampledMotion:
-    """Read a motion file (.yaml/.yml/.json or .csv); see the module docs."""
+def read_motion(
+    path: str | Path, prismatic: list[bool] | None = None, max_samples: int = MAX_SAMPLES
+) -> SampledMotion:
+    """Read a motion file (.yaml/.yml/.json or .csv); see the module docs.
+
+    Errors name ``file:line:col: at field``; unknown fields (``unit:`` for ``units:``)
+    are errors listing the valid names; more than ``max_samples`` samples are refused.
+    """
     p = Path(path)
     if not p.exists():
         raise InputError(f"{p}: no such motion file")
     if p.suffix.lower() == ".csv":
-        return _read_csv(p, prismatic)
-    doc = json.loads(_native.parse_document(p.read_text(), str(p)))
-    if not isinstance(doc, dict):
-        raise InputError(f"{p}: a motion file must be a mapping with `type: quintic` or `type: samples`")
-    if "type" not in doc and ("family" in doc or "points" in doc):
-        return _from_motion_plan(p, prismatic)
-    known = {"type", "units", "q0", "q1", "T", "samples", "t", "q", "qd", "qdd", "payload"}
-    unknown = sorted(set(doc) - known)
-    if unknown:
-        raise InputError(f"{p}: at `{unknown[0]}`: unknown field; expected one of {sorted(known)}")
-    kind = doc.get("type")
-    units = doc.get("units") or {}
+        return _read_csv(p, prismatic, max_samples)
+    doc = read_document(p, "motion file")
+    top = doc.value
+    if isinstance(top, dict) and "type" not in top and ("family" in top or "points" in top):
+        return _from_motion_plan(p, prismatic, max_samples)
+    if not isinstance(top, dict):
+        raise doc.error("", "a motion file must be a mapping with `type: quintic` or `type: samples`")
+    kind = doc.choice("type", top.get("type"), tuple(_FIELDS))
+    doc.mapping("", top, _FIELDS[kind], required=_FIELDS[kind][2:4] if kind == "samples" else ("q0", "q1", "T"))
     try:
-        payload = Payload.coerce(doc.get("payload"))
+        payload = Payload.coerce(top.get("payload"))
     except InputError as e:
-        raise InputError(f"{p}: at `payload`: {e}") from None
+        raise doc.error("payload", e.message) from None
     if kind == "quintic":
-        for key in ("q0", "q1", "T"):
-            if key not in doc:
-                raise InputError(f"{p}: at `{key}`: required for type: quintic")
-        q0 = np.asarray(doc["q0"], dtype=float).reshape(-1)
-        q1 = np.asarray(doc["q1"], dtype=float).reshape(-1)
-        if q0.shape != q1.shape:
-            raise InputError(f"{p}: at `q1`: has {q1.size} values, q0 has {q0.size}")
-        k = _scale(units, prismatic, q0.size, str(p), "q0")
-        samples = int(doc.get("samples", 201))
-        try:
-            m = quintic(q0 * k, q1 * k, float(doc["T"]), samples)
-        except InputError as e:
-            raise InputError(f"{p}: {e}") from None
-        return SampledMotion(m.t, m.q, m.qd, m.qdd, payload)
-    if kind == "samples":
-        if "t" not in doc or "q" not in doc:
-            raise InputError(f"{p}: at `q`: type: samples needs `t` and `q`")
-        t = np.asarray(doc["t"], dtype=float).reshape(-1)
-        q = np.asarray(doc["q"], dtype=float)
-        if q.ndim == 1:
-            q = q[:, None]
-        _check_rows("q", q, len(t), None, str(p))
-        if np.any(np.diff(t) <= 0):
-            raise InputError(f"{p}: at `t`: times must increase")
-        k = _scale(units, prismatic, q.shape[1], str(p))
-        q = q * k
-        if "qd" in doc and "qdd" in doc:
-            qd = np.asarray(doc["qd"], dtype=float)
-            qdd = np.asarray(doc["qdd"], dtype=float)
-            _check_rows("qd", qd, len(t), q.shape[1], str(p))
-            _check_rows("qdd", qdd, len(t), q.shape[1], str(p))
-            qd, qdd = qd * k, qdd * k
-        else:
-            qd, qdd = differentiate(t, q)
-        return SampledMotion(t, q, qd, qdd, payload)
-    raise InputError(f"{p}: at `type`: must be quintic or samples, got {kind!r}")
+        return _quintic(doc, top, prismatic, payload, max_samples)
+    return _samples(doc, top, prismatic, payload, max_samples)
 
 
-def _from_motion_plan(p: Path, prismatic: list[bool] | None) -> SampledMotion:
+def _quintic(
+    doc: Doc, top: dict[str, Any], prismatic: list[bool] | None, payload: Payload | None, max_samples: int
+) -> SampledMotion:
+    q0 = np.asarray(doc.numbers("q0", top["q0"]))
+    q1 = np.asarray(doc.numbers("q1", top["q1"]))
+    if q0.shape != q1.shape:
+        raise doc.error("q1", f"has {q1.size} values, q0 has {q0.size}")
+    k = _scale(doc, top.get("units"), prismatic, q0.size, "q0")
+    T = doc.number("T", top["T"])
+    if T <= 0:
+        raise doc.error("T", f"T must be > 0 s, got {T:g}")
+    samples = doc.count(
+        "samples", top.get("samples", 201), 2, max_samples, "raise it with --max-samples"
+    )
+    m = quintic(q0 * k, q1 * k, T, samples)
+    return SampledMotion(m.t, m.q, m.qd, m.qdd, payload)
+
+
+def _samples(
+    doc: Doc, top: dict[str, Any], prismatic: list[bool] | None, payload: Payload | None, max_samples: int
+) -> SampledMotion:
+    t = np.asarray(doc.numbers("t", top["t"]))
+    if len(t) > max_samples:
+        raise doc.error("t", f"{len(t)} samples, more than the limit of {max_samples} (raise it with --max-samples)")
+    raw = top["q"]
+    if isinstance(raw, list) and raw and not isinstance(raw[0], list):
+        raw = [[v] for v in raw]
+    q = np.asarray(doc.matrix("q", raw), dtype=float).reshape(len(raw), -1)
+    if q.shape[0] != len(t):
+        raise doc.error("q", f"expected shape ({len(t)}, n): one row per time in `t`, got {q.shape[0]} rows")
+    bad = np.flatnonzero(np.diff(t) <= 0)
+    if bad.size:
+        i = int(bad[0]) + 1
+        raise doc.error(f"t[{i}]", f"times must increase: t[{i}] = {t[i]:g} s after t[{i - 1}] = {t[i - 1]:g} s")
+    k = _scale(doc, top.get("units"), prismatic, q.shape[1], "q")
+    q = q * k
+    if "qd" in top and "qdd" in top:
+        qd = np.asarray(doc.matrix("qd", top["qd"], q.shape[1]), dtype=float).reshape(-1, q.shape[1])
+        qdd = np.asarray(doc.matrix("qdd", top["qdd"], q.shape[1]), dtype=float).reshape(-1, q.shape[1])
+        for name, a in (("qd", qd), ("qdd", qdd)):
+            if a.shape[0] != len(t):
+                raise doc.error(name, f"expected shape ({len(t)}, {q.shape[1]}), got {a.shape}")
+        qd, qdd = qd * k, qdd * k
+    elif "qd" in top or "qdd" in top:
+        raise doc.error("qd" if "qd" in top else "qdd", "give both `qd` and `qdd`, or neither")
+    else:
+        if len(t) < 3:
+            raise doc.error("t", "at least 3 samples are needed to differentiate q(t)")
+        qd, qdd = differentiate(t, q)
+    return SampledMotion(t, q, qd, qdd, payload)
+
+
+def _from_motion_plan(p: Path, prismatic: list[bool] | None, max_samples: int) -> SampledMotion:
     """A ``robocell traj`` plan file (robocell.motion): its spline after the requested
     scaling, sampled at the plan's ``samples`` uniform times."""
     from robocell.motion import read_plan
@@ -182,41 +207,45 @@ def _from_motion_plan(p: Path, prismatic: list[bool] | None) -> SampledMotion:
     spline = plan.spline
     if prismatic is not None and spline.n_joints != len(prismatic):
         raise InputError(f"{p}: the plan has {spline.n_joints} joints, the robot has {len(prismatic)}")
-    t = np.linspace(0.0, spline.duration, max(int(plan.samples), 3))
+    n = max(int(plan.samples), 3)
+    if n > max_samples:
+        raise InputError(f"{p}: at `samples`: {n} is too large: the limit is {max_samples} (raise it with --max-samples)")
+    t = np.linspace(0.0, spline.duration, n)
     q, qd, qdd = spline.sample(t)
     return SampledMotion(
         t, np.asarray(q, dtype=float), np.asarray(qd, dtype=float), np.asarray(qdd, dtype=float)
     )
 
 
-def _read_csv(p: Path, prismatic: list[bool] | None) -> SampledMotion:
-    with p.open(newline="") as f:
-        rows = [r for r in csv.reader(f) if r and not r[0].lstrip().startswith("#")]
-    if len(rows) < 2:
-        raise InputError(f"{p}: a motion CSV needs a header `t,q1,...` and at least one row")
-    header = [h.strip() for h in rows[0]]
+def _read_csv(p: Path, prismatic: list[bool] | None, max_samples: int) -> SampledMotion:
+    table = read_table(p, "motion CSV")
+    header = table.header
     if header[0] != "t":
-        raise InputError(f"{p}:1: the first column must be `t`, got {header[0]!r}")
-    try:
-        data = np.array([[float(x) for x in r] for r in rows[1:]])
-    except ValueError as e:
-        raise InputError(f"{p}: a value is not a number ({e})") from None
-    if data.shape[1] != len(header):
-        raise InputError(f"{p}: rows have {data.shape[1]} columns, the header {len(header)}")
-    if not np.all(np.isfinite(data)):
-        raise InputError(f"{p}: values must be finite")
+        raise table.error(1, f"the first column must be `t`, got `{clip(header[0])}`")
+    if len(table.rows) < 1:
+        raise table.error(None, "a motion CSV needs a header `t,q1,...` and at least one row")
+    if len(table.rows) > max_samples:
+        raise table.error(None, f"{len(table.rows)} samples, more than the limit of {max_samples} (--max-samples)")
+    data = np.array([r for _, r in table.rows], dtype=float)
     t = data[:, 0]
-    if np.any(np.diff(t) <= 0):
-        raise InputError(f"{p}: times in column t must increase")
+    bad = np.flatnonzero(np.diff(t) <= 0)
+    if bad.size:
+        line = table.rows[int(bad[0]) + 1][0]
+        raise table.error(line, f"times in column t must increase (t = {t[int(bad[0]) + 1]:g} s)")
     qcols = [i for i, h in enumerate(header) if i > 0 and not h.startswith(("qd_", "qdd_"))]
     names = [header[i] for i in qcols]
     if prismatic is not None and len(names) != len(prismatic):
-        raise InputError(f"{p}:1: {len(names)} joint columns, the robot has {len(prismatic)} joints")
+        raise table.error(1, f"{len(names)} joint columns, the robot has {len(prismatic)} joints")
+    for h in header[1:]:
+        if h.startswith(("qd_", "qdd_")) and h.split("_", 1)[1] not in names:
+            raise table.error(1, f"column `{clip(h)}` names no joint column; joints: {', '.join(names)}")
     q = data[:, qcols]
     qd_cols = [header.index(f"qd_{n}") for n in names if f"qd_{n}" in header]
     qdd_cols = [header.index(f"qdd_{n}") for n in names if f"qdd_{n}" in header]
     if len(qd_cols) == len(names) and len(qdd_cols) == len(names):
         qd, qdd = data[:, qd_cols], data[:, qdd_cols]
     else:
+        if len(t) < 3:
+            raise table.error(None, "at least 3 samples are needed to differentiate q(t)")
         qd, qdd = differentiate(t, q)
     return SampledMotion(t, q, qd, qdd)
