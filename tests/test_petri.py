@@ -239,7 +239,9 @@ def _expect(path: Path) -> str:
     raise AssertionError(f"{path} has no expected message")
 
 
-BAD = sorted(p for p in (ROOT / "tests" / "bad" / "petri").iterdir() if not p.name.endswith(".expect.json"))
+BAD = sorted(
+    p for p in (ROOT / "tests" / "bad" / "petri").iterdir() if p.is_file() and not p.name.endswith(".expect.json")
+)
 
 
 @pytest.mark.parametrize("path", BAD, ids=[p.name for p in BAD])

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from robocell import models
 from robocell._native import __version__
-from robocell.errors import ConvergenceError, InputError, LimitError, ModelError, RobocellError
+from robocell.errors import ArgumentTypeError, ConvergenceError, InputError, LimitError, ModelError, RobocellError
 from robocell.robot import Robot
 
 _SUBPACKAGES = ("cell", "dynamics", "ik", "motion", "parallel", "petri", "urdf")
@@ -37,6 +37,11 @@ __all__ = [
     "RobocellError",
     "ModelError",
     "InputError",
+    "ArgumentTypeError",
     "ConvergenceError",
     "LimitError",
 ]
+
+from robocell._boundary import guard  # noqa: E402
+
+guard(globals(), __all__)

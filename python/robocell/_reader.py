@@ -53,7 +53,8 @@ def _line_col(text: str, at: int) -> tuple[int, int]:
 def located(file: str, line: int | None, column: int | None, path: str, message: str) -> ModelError:
     """A file error in the one robocell format ``file:line:col: at `path`: message``."""
     where = file + (f":{line}" if line else "") + (f":{column}" if line and column else "")
-    at = f"at `{path}`: " if path else ""
+    shown = path if len(path) <= 80 else "…" + path[-80:]
+    at = f"at `{shown}`: " if path else ""
     return ModelError(f"{where}: {at}{message}", file=file, line=line, column=column, path=path or None)
 
 
@@ -71,6 +72,11 @@ def read_text(path: str | os.PathLike[str], what: str = "file") -> tuple[str, st
         raise ModelError(
             f"{name}: the {what} is larger than the limit of {limit} bytes "
             "(raise it with ROBOCELL_MAX_FILE_BYTES)",
+            file=name,
+        )
+    if data[:2] in (b"\xff\xfe", b"\xfe\xff"):
+        raise ModelError(
+            f"{name}: the {what} is UTF-16 text (it starts with a UTF-16 byte-order mark); save it as UTF-8",
             file=name,
         )
     try:
@@ -170,8 +176,10 @@ class Doc:
 
     def choice(self, path: str, value: Any, options: Sequence[str]) -> str:
         """One name of ``options``."""
+        if value is None:
+            raise self.error(path, f"missing; give one of {', '.join(options)}")
         if not isinstance(value, str) or value not in options:
-            raise self.error(path, f"`{clip(value)}` is not one of {', '.join(options)}")
+            raise self.error(path, f"{_kind(value)} is not one of {', '.join(options)}")
         return value
 
 

@@ -37,6 +37,10 @@ class InputError(RobocellError, ValueError):
     """An argument has the wrong shape, unit or value."""
 
 
+class ArgumentTypeError(RobocellError, TypeError):
+    """An argument has the wrong type (a string where a net is expected …)."""
+
+
 class ConvergenceError(RobocellError, RuntimeError):
     """A numerical method failed where a result was required."""
 
@@ -45,4 +49,4 @@ class LimitError(RobocellError, RuntimeError):
     """A user-set bound (states, iterations, time) stopped the work."""
 
 
-__all__ = ["RobocellError", "ModelError", "InputError", "ConvergenceError", "LimitError"]
+__all__ = ["RobocellError", "ModelError", "InputError", "ArgumentTypeError", "ConvergenceError", "LimitError"]

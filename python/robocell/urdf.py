@@ -801,3 +801,8 @@ def export_urdf(robot: Robot) -> str:
 
 
 __all__ = ["load_urdf", "export_urdf", "urdf_to_dict"]
+
+
+from robocell._boundary import guard  # noqa: E402
+
+guard(globals(), ["load_urdf", "export_urdf", "urdf_to_dict"])

@@ -44,8 +44,21 @@ impl fmt::Display for DocError {
         }
         write!(f, ": ")?;
         if !self.path.is_empty() {
-            write!(f, "at `{}`: ", self.path)?;
+            write!(f, "at `{}`: ", short_path(&self.path))?;
         }
         write!(f, "{}", self.message)
     }
+}
+
+/// Longest field path shown, in characters: a deeper one keeps its last part.
+const MAX_PATH: usize = 80;
+
+/// `path` as shown: whole when short, `…` and its last [`MAX_PATH`] characters when long.
+fn short_path(path: &str) -> std::borrow::Cow<'_, str> {
+    let n = path.chars().count();
+    if n <= MAX_PATH {
+        return path.into();
+    }
+    let tail: String = path.chars().skip(n - MAX_PATH).collect();
+    format!("…{tail}").into()
 }

@@ -61,6 +61,12 @@ pub fn read_text(path: &Path, limits: &Limits) -> Result<String, DocError> {
 
 /// Decode UTF-8 text, naming the line and column of the first invalid byte.
 pub fn text_from_bytes(bytes: Vec<u8>, file: &str) -> Result<String, DocError> {
+    if bytes.starts_with(&[0xFF, 0xFE]) || bytes.starts_with(&[0xFE, 0xFF]) {
+        return Err(DocError::file(
+            file,
+            "the file is UTF-16 text (it starts with a UTF-16 byte-order mark); save it as UTF-8",
+        ));
+    }
     String::from_utf8(bytes).map_err(|e| {
         let good = e.utf8_error().valid_up_to();
         let bytes = e.as_bytes();

@@ -9,7 +9,7 @@ use yaml_rust2::parser::{Event, MarkedEventReceiver, Parser};
 use yaml_rust2::scanner::{Marker, TScalarStyle};
 
 use crate::limits::{check_no_nul, read_text, DEFAULT_LIMITS};
-use crate::message::{clip, humanize};
+use crate::message::{clip, clip_quoted, humanize};
 use crate::{DocError, Limits};
 
 /// A parsed document: the value tree plus the position of every field path.
@@ -77,7 +77,8 @@ impl Document {
                             "lists and mappings are nested too deeply; the limit is {} levels",
                             limits.max_depth
                         ),
-                        info => format!("not valid YAML/JSON: {}", clip(info)),
+                        // the scanner's own phrase; only quoted input in it is clipped
+                        info => format!("not valid YAML/JSON: {}", clip_quoted(info)),
                     },
                 }
             })?;
@@ -137,8 +138,20 @@ impl Document {
         }
     }
 
-    /// Deserialize the whole document into a typed description.
+    /// Deserialize the whole document into a typed description; every robocell
+    /// file is a mapping of fields, so anything else is refused in those words.
     pub fn deserialize<T: DeserializeOwned>(&self) -> Result<T, DocError> {
+        if !self.value.is_object() {
+            let got = match &self.value {
+                Value::Null => "nothing (the file is empty)",
+                Value::Array(_) => "a list",
+                _ => "a single value",
+            };
+            return Err(self.error_at(
+                "",
+                format!("the file must be a mapping of fields (`name: value` lines), got {got}"),
+            ));
+        }
         self.deserialize_at("", &self.value)
     }
 
@@ -633,7 +646,16 @@ mod tests {
             .unwrap()
             .deserialize::<Top>()
             .unwrap_err();
-        assert!(e.message.contains("expected a mapping of fields"), "{e}");
+        assert!(e.message.contains("must be a mapping of fields"), "{e}");
+        let e = Document::parse("rows: 5\nname: x", "t.yaml")
+            .unwrap()
+            .deserialize::<Top>()
+            .unwrap_err();
+        assert!(e.message.contains("expected a list"), "{e}");
+        let e = Document::parse("name: [1]\nrows: []", "t.yaml")
+            .unwrap()
+            .deserialize::<Top>()
+            .unwrap_err();
         assert!(!e.message.contains("struct"), "{e}");
     }
 

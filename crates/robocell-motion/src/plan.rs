@@ -100,11 +100,24 @@ pub fn parse_plan(text: &str, file: &str) -> Result<Plan> {
     plan_document(&doc)
 }
 
+/// A spline error located in the plan: at the field its message names
+/// (`times[3] = …`, `degrees[0] = …`, `family `x`: …`), else at `path`.
 fn at(doc: &Document, path: &str, e: MotionError) -> MotionError {
     match e {
         MotionError::Doc(d) => MotionError::Doc(d),
-        other => MotionError::Doc(doc.error_at(path, other.to_string())),
+        other => {
+            let m = other.to_string();
+            let field = field_named(&m).unwrap_or(path);
+            MotionError::Doc(doc.error_at(field, m))
+        }
     }
+}
+
+/// The plan field a message starts with, if any.
+fn field_named(message: &str) -> Option<&str> {
+    let head = message.split([' ', ':']).next()?;
+    let root = head.split('[').next()?;
+    matches!(root, "times" | "degrees" | "knots" | "points" | "family").then_some(head)
 }
 
 fn doc_err(doc: &Document, path: &str, msg: impl Into<String>) -> MotionError {

@@ -218,6 +218,43 @@ fn orientation(
     }
 }
 
+/// A generator's radii are lengths > 0 (named at their own field, not as a leg-length
+/// problem of the layout they would give).
+fn check_radii(doc: &Document, g: &GeneratorDesc) -> Result<()> {
+    let (rb, rp) = match *g {
+        GeneratorDesc::GoughStewart {
+            base_radius,
+            platform_radius,
+            ..
+        }
+        | GeneratorDesc::SixThree {
+            base_radius,
+            platform_radius,
+            ..
+        }
+        | GeneratorDesc::ThreeThree {
+            base_radius,
+            platform_radius,
+        }
+        | GeneratorDesc::Npod {
+            base_radius,
+            platform_radius,
+            ..
+        } => (base_radius, platform_radius),
+    };
+    for (name, r) in [("base_radius", rb), ("platform_radius", rp)] {
+        if !(r > 0.0) {
+            return Err(doc
+                .error_at(
+                    &format!("generator.{name}"),
+                    format!("{name} = {r} must be > 0 (a circle's radius)"),
+                )
+                .into());
+        }
+    }
+    Ok(())
+}
+
 /// Read a platform file.
 pub fn read_platform(path: &Path) -> Result<NPod> {
     platform_from_doc(&Document::read(path)?)
@@ -312,6 +349,7 @@ pub fn platform_from_doc(doc: &Document) -> Result<NPod> {
                     )
                     .into());
             };
+            check_radii(doc, g)?;
             let layout = |rb: f64, rp: f64| Layout {
                 base_radius: rb * lu,
                 platform_radius: rp * lu,

@@ -105,6 +105,11 @@ fn count(doc: &Document, path: &str, v: &Value, what: &str, min: u64) -> Result<
                 Err(bad(format!(
                     "{what} {i} is negative; {what}s must be integers ≥ {min}"
                 )))
+            } else if n
+                .as_f64()
+                .is_some_and(|f| f.fract() == 0.0 && f.abs() >= 2f64.powi(63))
+            {
+                Err(bad(format!("{what} {n} is too large (max {})", u32::MAX)))
             } else {
                 Err(bad(format!(
                     "{what} {n} is not an integer; {what}s are whole numbers"
@@ -165,6 +170,15 @@ pub fn from_document(doc: &Document) -> Result<Net> {
     for (i, t) in d.transitions.iter().enumerate() {
         let base = format!("transitions[{i}]");
         let delay = t.delay.unwrap_or(0.0);
+        if !(delay.is_finite() && delay >= 0.0) {
+            return Err(PetriError::Doc(doc.error_at(
+                &format!("{base}.delay"),
+                format!(
+                    "transition `{}`: delay {delay} s must be finite and ≥ 0",
+                    robocell_doc::clip(&t.id)
+                ),
+            )));
+        }
         let idx = b
             .transition(&t.id, delay)
             .map_err(|e| model_at(doc, &format!("{base}.id"), e))?;

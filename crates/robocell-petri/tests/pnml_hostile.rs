@@ -29,6 +29,7 @@ fn dtd_and_entities_are_refused() {
                 <pnml><net id=\"n\"><page id=\"p\"><place id=\"&b;\"/></page></net></pnml>";
     let e = pnml::parse(bomb, "bomb.pnml").unwrap_err().to_string();
     assert!(e.contains("bomb.pnml:1:"), "{e}");
+    assert!(e.contains("a DOCTYPE is not allowed"), "{e}");
     let xxe =
         "<!DOCTYPE pnml [<!ENTITY x SYSTEM \"file:///etc/passwd\">]><pnml><net id=\"n\"/></pnml>";
     assert!(pnml::parse(xxe, "xxe.pnml").is_err());
@@ -50,7 +51,7 @@ fn huge_and_odd_counts_are_named() {
     let e = pnml::parse(&net("Default,18446744073709551615,red,5"), "sum.pnml")
         .unwrap_err()
         .to_string();
-    assert!(e.contains("too many tokens"), "{e}");
+    assert!(e.contains("adds up to more than"), "{e}");
     let e = pnml::parse(&net("a\0b"), "nul.pnml")
         .unwrap_err()
         .to_string();

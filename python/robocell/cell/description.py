@@ -371,6 +371,9 @@ def parse_cell(text: str, file: str, base_dir: Path | None = None) -> LoadedCell
     """Parse and validate cell YAML/JSON text (structure and cross-references)."""
     value_json, marks = _native.parse_document_located(text, file)
     data = json.loads(value_json)
+    if not isinstance(data, dict):
+        got = "nothing (the file is empty)" if data is None else "a list" if isinstance(data, list) else "a single value"
+        raise located_error(file, marks, "", f"a cell file must be a mapping of fields (name, robot, equipment, route …), got {got}")
     try:
         cell = Cell.model_validate(data)
     except ValidationError as err:

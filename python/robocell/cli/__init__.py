@@ -42,6 +42,17 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: Longest error line printed (a message that echoes input is clipped first; this is
+#: the bound on the whole line).
+MAX_ERROR_LINE = 2000
+
+
+def _one_line(err: BaseException) -> str:
+    """The error as one bounded line."""
+    text = " ".join(str(err).split("\n"))
+    return text if len(text) <= MAX_ERROR_LINE else text[: MAX_ERROR_LINE - 1] + "…"
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``robocell`` command; returns the exit status."""
     parser = build_parser()
@@ -51,12 +62,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     except RobocellError as err:
         if os.environ.get("ROBOCELL_DEBUG"):
             raise
-        print(f"robocell: error: {err}", file=sys.stderr)
+        print(f"robocell: error: {_one_line(err)}", file=sys.stderr)
         return EXIT_USER_ERROR
     except OSError as err:
         if os.environ.get("ROBOCELL_DEBUG"):
             raise
-        print(f"robocell: error: {err}", file=sys.stderr)
+        print(f"robocell: error: {_one_line(err)}", file=sys.stderr)
+        return EXIT_USER_ERROR
+    except (MemoryError, RecursionError) as err:
+        # The last line of defence (docs/limits.md): the readers' limits should stop a
+        # hostile input long before; if one gets through, still one line, exit 2.
+        if os.environ.get("ROBOCELL_DEBUG"):
+            raise
+        what = "out of memory" if isinstance(err, MemoryError) else "input nested too deeply"
+        print(f"robocell: error: {what}; the input is too large for this machine (docs/limits.md)", file=sys.stderr)
         return EXIT_USER_ERROR
     except KeyboardInterrupt:
         print("robocell: interrupted", file=sys.stderr)

@@ -21,3 +21,7 @@ __all__ = [
     "quintic",
     "read_motion",
 ]
+
+from robocell._boundary import guard  # noqa: E402
+
+guard(globals(), __all__)

@@ -33,8 +33,23 @@ def _inertia_matrix(value: ArrayLike) -> Array:
         )
     if not np.all(np.isfinite(m)):
         raise InputError("payload inertia must be finite")
-    if np.abs(m - m.T).max() > 1e-12 * max(1.0, np.abs(m).max()):
+    scale = max(1.0, float(np.abs(m).max()))
+    if np.abs(m - m.T).max() > 1e-12 * scale:
         raise InputError("payload inertia must be symmetric")
+    # A rigid body's principal moments are ≥ 0 and obey the triangle inequality
+    # I1 + I2 ≥ I3 (each moment is a sum of two second moments of the mass).
+    moments = np.linalg.eigvalsh(m)
+    tol = 1e-9 * scale
+    if moments[0] < -tol:
+        raise InputError(
+            f"payload inertia has a negative principal moment ({moments[0]:.6g} kg·m²); "
+            "moments of inertia are ≥ 0"
+        )
+    if moments[0] + moments[1] < moments[2] - tol:
+        raise InputError(
+            f"payload inertia is not a rigid body's: principal moments {', '.join(f'{v:.6g}' for v in moments)} "
+            "break I1 + I2 ≥ I3"
+        )
     return m
 
 

@@ -51,3 +51,7 @@ __all__ = [
     "zxz",
     "zyz",
 ]
+
+from robocell._boundary import guard  # noqa: E402
+
+guard(globals(), __all__)

@@ -715,3 +715,7 @@ __all__ = [
     "spline_through",
     "trapezoidal",
 ]
+
+from robocell._boundary import guard  # noqa: E402
+
+guard(globals(), __all__)

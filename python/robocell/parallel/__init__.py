@@ -763,3 +763,8 @@ class NPod:
         codes = np.asarray(self._n.workspace(rot, axes[0], axes[1], axes[2]))
         grids = [np.linspace(a[0], a[1], a[2]) if a[2] > 1 else np.array([a[0]]) for a in axes]
         return Workspace(grids[0], grids[1], grids[2], codes, np.asarray(rot))
+
+
+from robocell._boundary import guard  # noqa: E402
+
+guard(globals(), __all__)

@@ -60,3 +60,7 @@ __all__ = [
     "TimedRun",
     "Transition",
 ]
+
+from robocell._boundary import guard  # noqa: E402
+
+guard(globals(), __all__)

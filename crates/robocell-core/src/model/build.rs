@@ -74,6 +74,7 @@ pub fn robot_from_description(desc: RobotDescription, doc: &Document) -> Result<
         joint.inertial = inertial(row, lu, doc, &path)?;
         joint.motor = motor(row, doc, &path)?;
         joint.friction = friction(row, doc, &path)?;
+        check_reach(&joint, doc, &path)?;
         joints.push(joint);
     }
     let base = fixed_transform(desc.base.as_ref(), lu, au, doc, "base")?;
@@ -273,6 +274,45 @@ pub(crate) fn align_z(axis: &Vector3<f64>) -> Pose {
         Rotation3::from_axis_angle(&k, z.cross(&a).norm().atan2(z.dot(&a))).into_inner()
     };
     Pose::new(r, Vector3::zeros())
+}
+
+/// Largest length of a robot, m: a link beyond 1000 km is a typo (or 1e308) that
+/// would make every position `inf` downstream (docs/limits.md).
+pub const MAX_LENGTH_M: f64 = 1e6;
+/// Largest revolute joint limit, rad: two turns. Limits of ±170 "rad" are degrees
+/// written without `units.angle: deg`.
+pub const MAX_REVOLUTE_LIMIT_RAD: f64 = 4.0 * std::f64::consts::PI;
+
+/// The joint's fixed geometry within ±[`MAX_LENGTH_M`] and, for a revolute joint,
+/// its limits within ±[`MAX_REVOLUTE_LIMIT_RAD`].
+fn check_reach(joint: &Joint, doc: &Document, path: &str) -> Result<(), CoreError> {
+    let poses = joint.pre.iter().chain(std::iter::once(&joint.post));
+    let reach = poses.map(|p| p.p.amax()).fold(0.0_f64, f64::max);
+    if !(reach <= MAX_LENGTH_M) {
+        return Err(doc
+            .error_at(
+                path,
+                format!("the row places a frame {reach:e} m away; lengths must be within ±{MAX_LENGTH_M:e} m"),
+            )
+            .into());
+    }
+    let [lo, hi] = joint.limits;
+    let finite = lo.is_finite() && hi.is_finite();
+    if joint.kind == JointKind::Revolute
+        && finite
+        && lo.abs().max(hi.abs()) > MAX_REVOLUTE_LIMIT_RAD
+    {
+        return Err(doc
+            .error_at(
+                &format!("{path}.limits"),
+                format!(
+                    "limits [{lo:.6}, {hi:.6}] rad are more than two turns (±{MAX_REVOLUTE_LIMIT_RAD:.4} rad); \
+                     degrees? set `units: {{angle: deg}}`, or leave `limits` out for a continuous joint"
+                ),
+            )
+            .into());
+    }
+    Ok(())
 }
 
 fn limits(row: &JointRow, unit: f64, doc: &Document, path: &str) -> Result<[f64; 2], CoreError> {

@@ -1,0 +1,2 @@
+equipment: 1
+equipment: 2

@@ -1,0 +1,3 @@
+equipment: 1
+---
+equipment: 2

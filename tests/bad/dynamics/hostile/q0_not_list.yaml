@@ -1,0 +1,4 @@
+type: quintic
+q0: 5
+q1: [1, 1]
+T: 1

@@ -1,0 +1,4 @@
+type: quintic
+q0: [0, 0]
+q1: [1, 1]
+T: fast

@@ -1,0 +1,5 @@
+type: quintic
+units: deg
+q0: [0, 0]
+q1: [1, 1]
+T: 1

@@ -1,0 +1,2 @@
+poses: 1
+poses: 2

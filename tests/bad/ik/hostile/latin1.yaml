@@ -1,0 +1,2 @@
+# café
+poses: café

@@ -1,0 +1,3 @@
+poses: 1
+---
+poses: 2

@@ -1,0 +1,3 @@
+points: 1
+---
+points: 2

@@ -1,0 +1,2 @@
+places: 1
+places: 2

@@ -1,0 +1,2 @@
+# café
+places: café

@@ -1,0 +1,5 @@
+name: n
+places:
+  - {id: p, tokens: -1}
+transitions:
+  - {id: t, inputs: {p: 1}}

@@ -1,0 +1,3 @@
+places: 1
+---
+places: 2

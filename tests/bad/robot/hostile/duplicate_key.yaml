@@ -1,0 +1,2 @@
+joints: 1
+joints: 2

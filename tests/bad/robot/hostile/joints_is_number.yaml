@@ -1,0 +1,3 @@
+name: r
+convention: standard
+joints: 3

@@ -1,0 +1,3 @@
+joints: 1
+---
+joints: 2
