@@ -17,14 +17,21 @@ from typing import Any
 
 import numpy as np
 import pytest
+import robocell
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-
-import robocell
 from robocell.errors import RobocellError
+
 from tests.conftest import ROOT
 
-PACKAGES = ("robocell", "robocell.motion", "robocell.petri", "robocell.parallel", "robocell.dynamics", "robocell.ik")
+PACKAGES = (
+    "robocell",
+    "robocell.motion",
+    "robocell.petri",
+    "robocell.parallel",
+    "robocell.dynamics",
+    "robocell.ik",
+)
 #: Entry points that take no input worth fuzzing or that write files/plots.
 SKIP = {"plot", "show", "save", "write_csv", "animate", "to_svg", "write_report", "render_html"}
 
@@ -53,7 +60,7 @@ def entry_points() -> Iterator[tuple[str, Callable[..., Any]]]:
                 seen.add(id(obj))
                 yield f"{pkg}.{name}", obj
             elif inspect.isclass(obj) and not issubclass(obj, BaseException):
-                inst = instances.get(obj)
+                inst = next((o for o in instances.values() if isinstance(o, obj)), None)
                 for mname, attr in vars(obj).items():
                     if mname.startswith("_") or mname in SKIP or isinstance(attr, property):
                         continue
@@ -91,7 +98,8 @@ def _required(fn: Callable[..., Any]) -> list[inspect.Parameter]:
     return [
         p
         for p in sig.parameters.values()
-        if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY) and p.name not in ("self", "cls")
+        if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)
+        and p.name not in ("self", "cls")
     ]
 
 
@@ -115,7 +123,9 @@ def _call(fn: Callable[..., Any], params: list[inspect.Parameter], value: Any, i
 @pytest.mark.parametrize(("name", "fn"), ENTRY_POINTS, ids=[e[0] for e in ENTRY_POINTS])
 @settings(max_examples=12, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
 @given(value=bad_values, which=st.integers(0, 7))
-def test_bad_input_raises_a_robocell_value_or_type_error(name: str, fn: Callable[..., Any], value: Any, which: int) -> None:
+def test_bad_input_raises_a_robocell_value_or_type_error(
+    name: str, fn: Callable[..., Any], value: Any, which: int
+) -> None:
     params = _required(fn)
     if not params:
         return
@@ -125,8 +135,13 @@ def test_bad_input_raises_a_robocell_value_or_type_error(name: str, fn: Callable
 def test_enough_entry_points_are_enumerated() -> None:
     names = {n for n, _ in ENTRY_POINTS}
     assert len(names) > 100
-    for must in ("robocell.Robot.fkine", "robocell.Robot.ikine_LM", "robocell.petri.Net.isomorphic",
-                 "robocell.motion.Spline.check", "robocell.parallel.NPod.ik"):
+    for must in (
+        "robocell.Robot.fkine",
+        "robocell.ik.IKMethods.ikine_LM",
+        "robocell.petri.Net.isomorphic",
+        "robocell.motion.Spline.check",
+        "robocell.parallel.NPod.ik",
+    ):
         assert any(n == must or n.startswith(must) for n in names), must
 
 
@@ -142,8 +157,11 @@ def test_negative_counts_are_value_errors_naming_the_parameter() -> None:
 
 def test_complex_arrays_are_refused_not_truncated() -> None:
     puma = robocell.Robot.load("puma560")
-    for call in (lambda: puma.fkine(np.zeros(6) + 1j), lambda: puma.jacob0(np.zeros(6, complex)),
-                 lambda: puma.rne(np.zeros(6), np.zeros(6), np.zeros(6) * 1j)):
+    for call in (
+        lambda: puma.fkine(np.zeros(6) + 1j),
+        lambda: puma.jacob0(np.zeros(6, complex)),
+        lambda: puma.rne(np.zeros(6), np.zeros(6), np.zeros(6) * 1j),
+    ):
         with pytest.raises(robocell.InputError, match="complex"):
             call()
 
@@ -156,8 +174,9 @@ def test_ik_entry_points_refuse_a_non_rigid_target_the_same_way() -> None:
     for call in (puma.ikine_a, puma.ikine_LM):
         with pytest.raises(robocell.InputError) as e:
             call(T)
-        messages.add(str(e.value).split(": ", 1)[-1])
-    assert len(messages) == 1 and "not a rigid transform" in messages.pop()
+        messages.add(str(e.value))
+    assert len(messages) == 1, messages
+    assert "T is not a rigid transform" in messages.pop()
 
 
 def test_wrong_types_are_type_errors() -> None:

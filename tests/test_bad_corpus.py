@@ -11,8 +11,8 @@ import shlex
 from pathlib import Path
 
 import pytest
-
 from robocell.cli import main
+
 from tests.conftest import ROOT
 
 BAD = ROOT / "tests" / "bad"
@@ -51,7 +51,9 @@ def test_the_corpus_covers_every_file_kind() -> None:
 
 
 @pytest.mark.parametrize("row", corpus(), ids=lambda r: r["case"])
-def test_case_gives_its_exit_status_and_one_bounded_line(row: dict[str, str], capsys: pytest.CaptureFixture[str]) -> None:
+def test_case_gives_its_exit_status_and_one_bounded_line(
+    row: dict[str, str], capsys: pytest.CaptureFixture[str]
+) -> None:
     status = main(args_of(row))
     err = capsys.readouterr().err
     assert status == int(row["exit"]), err

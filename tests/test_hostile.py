@@ -61,7 +61,12 @@ def test_hostile_input_under_a_2gb_cap(argv: list[str], phrase: str, tmp_path) -
     args = [a.replace("{tmp}", str(tmp_path / "out")) for a in argv]
     r = subprocess.run(
         [sys.executable, "-m", "robocell.cli", *args],
-        capture_output=True, text=True, cwd=ROOT, env=env, preexec_fn=_cap, timeout=120,
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        env=env,
+        preexec_fn=_cap,
+        timeout=120,
     )
     assert r.returncode >= 0, f"killed by signal {-r.returncode}: {r.stderr[-500:]}"
     assert "Traceback" not in r.stderr, r.stderr[-2000:]

@@ -240,7 +240,9 @@ def _expect(path: Path) -> str:
 
 
 BAD = sorted(
-    p for p in (ROOT / "tests" / "bad" / "petri").iterdir() if p.is_file() and not p.name.endswith(".expect.json")
+    p
+    for p in (ROOT / "tests" / "bad" / "petri").iterdir()
+    if p.is_file() and not p.name.endswith(".expect.json")
 )
 
 

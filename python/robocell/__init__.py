@@ -10,7 +10,14 @@ from __future__ import annotations
 
 from robocell import models
 from robocell._native import __version__
-from robocell.errors import ArgumentTypeError, ConvergenceError, InputError, LimitError, ModelError, RobocellError
+from robocell.errors import (
+    ArgumentTypeError,
+    ConvergenceError,
+    InputError,
+    LimitError,
+    ModelError,
+    RobocellError,
+)
 from robocell.robot import Robot
 
 _SUBPACKAGES = ("cell", "dynamics", "ik", "motion", "parallel", "petri", "urdf")

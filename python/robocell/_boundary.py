@@ -10,8 +10,9 @@ function and method of a module's ``__all__`` once, at import:
   part when converting to float64);
 - an ``int`` parameter is a count or an index: negative or beyond 64 bits is refused
   with the parameter's name (PyO3 would raise ``OverflowError`` converting to usize);
-- what still escapes a call as ``OverflowError``/``IndexError`` becomes an
-  :class:`InputError`, a ``TypeError``/``AttributeError`` an :class:`ArgumentTypeError`,
+- what still escapes a call as ``OverflowError``/``IndexError``/``ValueError`` (numpy's
+  conversions) becomes an :class:`InputError`, a ``TypeError``/``AttributeError`` an
+  :class:`ArgumentTypeError`,
   with the entry point's name and the original as ``__cause__``.
 """
 
@@ -51,13 +52,19 @@ def _int_params(fn: Callable[..., Any]) -> tuple[inspect.Signature | None, froze
     except (TypeError, ValueError):
         return None, frozenset()
     ints = frozenset(
-        name for name, p in sig.parameters.items() if isinstance(p.annotation, str) and p.annotation in _INT_NAMES
+        name
+        for name, p in sig.parameters.items()
+        if isinstance(p.annotation, str) and p.annotation in _INT_NAMES
     ) | frozenset(name for name, p in sig.parameters.items() if p.annotation is int)
     return sig, ints
 
 
 def _check_arguments(
-    where: str, sig: inspect.Signature | None, ints: frozenset[str], args: tuple[Any, ...], kwargs: dict[str, Any]
+    where: str,
+    sig: inspect.Signature | None,
+    ints: frozenset[str],
+    args: tuple[Any, ...],
+    kwargs: dict[str, Any],
 ) -> None:
     if sig is not None:
         try:
@@ -94,6 +101,8 @@ def checked(fn: Callable[..., Any], where: str) -> Callable[..., Any]:
             raise
         except (OverflowError, IndexError) as err:
             raise InputError(f"{where}: a value is out of range: {_clip(err)}") from err
+        except ValueError as err:  # numpy's conversions: "could not convert string to float" …
+            raise InputError(f"{where}: {_clip(err)}") from err
         except (TypeError, AttributeError) as err:
             raise ArgumentTypeError(f"{where}: an argument has the wrong type: {_clip(err)}") from err
 
@@ -120,8 +129,12 @@ def guard(namespace: dict[str, Any], names: Iterable[str], prefix: str = "") -> 
     """Wrap every public function and class method among ``names`` in ``namespace``."""
     for name in names:
         obj = namespace.get(name)
-        if inspect.isclass(obj) and obj.__module__.startswith("robocell") and not issubclass(obj, BaseException):
-            if getattr(obj, _MARK, False) or _is_pydantic(obj):
+        if (
+            inspect.isclass(obj)
+            and obj.__module__.startswith("robocell")
+            and not issubclass(obj, BaseException)
+        ):
+            if _MARK in vars(obj) or _is_pydantic(obj):
                 continue
             _guard_class(obj, prefix)
             setattr(obj, _MARK, True)

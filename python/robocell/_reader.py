@@ -85,13 +85,21 @@ def read_text(path: str | os.PathLike[str], what: str = "file") -> tuple[str, st
         good = data[: err.start].decode("utf-8", errors="replace")
         line, col = _line_col(good, len(good))
         raise located(
-            name, line, col, "", f"the {what} is not UTF-8 text (byte 0x{data[err.start]:02X}); save it as UTF-8"
+            name,
+            line,
+            col,
+            "",
+            f"the {what} is not UTF-8 text (byte 0x{data[err.start]:02X}); save it as UTF-8",
         ) from None
     nul = text.find("\0")
     if nul >= 0:
         line, col = _line_col(text, nul)
         raise located(
-            name, line, col, "", f"the {what} contains a NUL byte: it is binary (or UTF-16), not a UTF-8 text file"
+            name,
+            line,
+            col,
+            "",
+            f"the {what} contains a NUL byte: it is binary (or UTF-16), not a UTF-8 text file",
         )
     return text, name
 
@@ -114,14 +122,18 @@ class Doc:
         return located(self.file, pos[0] if pos else None, pos[1] if pos else None, path, message)
 
     # ---- typed access: every getter fails at the field's own position ----------------
-    def mapping(self, path: str, value: Any, fields: Iterable[str], required: Iterable[str] = ()) -> dict[str, Any]:
+    def mapping(
+        self, path: str, value: Any, fields: Iterable[str], required: Iterable[str] = ()
+    ) -> dict[str, Any]:
         """``value`` (found at ``path``) as a mapping with only ``fields``; ``required`` present."""
         valid = list(fields)
         if not isinstance(value, dict):
             raise self.error(path, f"expected a mapping with fields {', '.join(valid)}, got {_kind(value)}")
         for key in value:
             if key not in valid:
-                raise self.error(_join(path, key), f"unknown field `{clip(key)}`; valid fields: {', '.join(valid)}")
+                raise self.error(
+                    _join(path, key), f"unknown field `{clip(key)}`; valid fields: {', '.join(valid)}"
+                )
         for key in required:
             if key not in value:
                 raise self.error(path, f"missing field `{key}`")
@@ -150,7 +162,8 @@ class Doc:
             raise self.error(path, f"must be ≥ {minimum}, got {value}")
         if value > maximum:
             raise self.error(
-                path, f"{clip(value)} is too large: the limit is {maximum}" + (f" ({option})" if option else "")
+                path,
+                f"{clip(value)} is too large: the limit is {maximum}" + (f" ({option})" if option else ""),
             )
         return value
 
@@ -166,8 +179,10 @@ class Doc:
         """A list of rows of finite numbers, all of one length (``columns`` when given)."""
         if not isinstance(value, list):
             raise self.error(path, f"expected a list of rows, got {_kind(value)}")
-        rows = [self.numbers(f"{path}[{i}]", r) if isinstance(r, list) else [self.number(f"{path}[{i}]", r)]
-                for i, r in enumerate(value)]
+        rows = [
+            self.numbers(f"{path}[{i}]", r) if isinstance(r, list) else [self.number(f"{path}[{i}]", r)]
+            for i, r in enumerate(value)
+        ]
         width = columns if columns is not None else (len(rows[0]) if rows else 0)
         for i, r in enumerate(rows):
             if len(r) != width:
@@ -228,24 +243,36 @@ def read_table(path: str | os.PathLike[str], what: str = "CSV file") -> Table:
     and the column's name: text in a numeric cell, a non-finite value, a ragged row.
     """
     text, name = read_text(path, what)
-    lines = [(n, s) for n, s in enumerate(text.splitlines(), start=1) if s.strip() and not s.lstrip().startswith("#")]
+    lines = [
+        (n, s)
+        for n, s in enumerate(text.splitlines(), start=1)
+        if s.strip() and not s.lstrip().startswith("#")
+    ]
     if not lines:
         raise ModelError(f"{name}: the {what} is empty; it needs a header row", file=name)
     if len(lines) > MAX_TABLE_ROWS + 1:
         raise ModelError(f"{name}: {len(lines) - 1} rows, more than the limit of {MAX_TABLE_ROWS}", file=name)
-    parsed = list(csv.reader([s for _, s in lines]))
+    # One line, one row: a numeric table has no quoted line breaks, and a stray quote
+    # must not swallow the lines after it.
+    parsed = [next(csv.reader([s])) for _, s in lines]
     head_line = lines[0][0]
     header = [h.strip() for h in parsed[0]]
     if len(header) > MAX_TABLE_COLUMNS:
-        raise located(name, head_line, None, "", f"{len(header)} columns, more than the limit of {MAX_TABLE_COLUMNS}")
+        raise located(
+            name, head_line, None, "", f"{len(header)} columns, more than the limit of {MAX_TABLE_COLUMNS}"
+        )
     if any(not h for h in header) or len(set(header)) != len(header):
         raise located(name, head_line, None, "", "the header must name every column once")
     table = Table(name, header, [])
-    for (n, _), cells in zip(lines[1:], parsed[1:]):
+    for (n, _), cells in zip(lines[1:], parsed[1:], strict=True):
         if len(cells) != len(header):
             raise located(
-                name, n, None, "", f"the row has {len(cells)} values, the header names {len(header)} columns "
-                f"({', '.join(clip(h) for h in header)})"
+                name,
+                n,
+                None,
+                "",
+                f"the row has {len(cells)} values, the header names {len(header)} columns "
+                f"({', '.join(clip(h) for h in header)})",
             )
         table.rows.append((n, [_cell(name, n, header[k], c) for k, c in enumerate(cells)]))
     return table
@@ -255,7 +282,11 @@ def _cell(name: str, line: int, column: str, cell: str) -> float:
     try:
         x = float(cell)
     except ValueError:
-        raise located(name, line, None, "", f"column `{clip(column)}`: `{clip(cell.strip())}` is not a number") from None
+        raise located(
+            name, line, None, "", f"column `{clip(column)}`: `{clip(cell.strip())}` is not a number"
+        ) from None
     if not math.isfinite(x):
-        raise located(name, line, None, "", f"column `{clip(column)}`: `{clip(cell.strip())}` is not a finite number")
+        raise located(
+            name, line, None, "", f"column `{clip(column)}`: `{clip(cell.strip())}` is not a finite number"
+        )
     return x

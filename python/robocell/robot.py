@@ -206,13 +206,23 @@ class Robot(IKMethods, DynamicsMethods):
 
     @staticmethod
     def direction_angles(T: ArrayLike) -> Array:
-        """The §2 direction angles (x^z, y^z, x^y) = arccos(a13, a23, a12), rad."""
-        return np.array(_native.direction_angles_of(np.ascontiguousarray(T, dtype=float)))
+        """The §2 direction angles (x^z, y^z, x^y) = arccos(a13, a23, a12), rad.
+
+        ``T`` must be a rigid transform (else an arccos argument can leave [−1, 1] and
+        the angle would be NaN): the same check as the IK entry points."""
+        from robocell.ik.api import _rigid
+
+        t = _rigid(np.ascontiguousarray(T, dtype=float))
+        if t.shape != (4, 4):
+            raise InputError(f"T must have shape (4, 4), got {t.shape}")
+        return np.array(_native.direction_angles_of(t))
 
     @staticmethod
     def super_diagonal(T: ArrayLike) -> Array:
         """The six super-diagonal elements (a12, a13, a14, a23, a24, a34) of a transform (§3)."""
         t = np.asarray(T, dtype=float)
+        if t.shape != (4, 4):
+            raise InputError(f"T must have shape (4, 4), got {t.shape}")
         return np.array([t[0, 1], t[0, 2], t[0, 3], t[1, 2], t[1, 3], t[2, 3]])
 
     # ---- velocities ---------------------------------------------------------------

@@ -578,13 +578,20 @@ def load_urdf(path: str | PathLike[str]) -> Robot:
     module docstring for how fixed joints, inertias and limits are carried over.
     Raises :class:`ModelError` naming file, line and element.
     """
+    from robocell._reader import max_file_bytes
     from robocell.robot import Robot
 
     p = Path(path)
+    limit = max_file_bytes()
     try:
-        data = p.read_bytes()
+        with p.open("rb") as f:
+            data = f.read(limit + 1)
     except OSError as e:
         raise ModelError(f"{p}: cannot read: {e.strerror}", file=str(p)) from None
+    if len(data) > limit:
+        raise ModelError(
+            f"{p}: the URDF is larger than the limit of {limit} bytes (ROBOCELL_MAX_FILE_BYTES)", file=str(p)
+        )
     d, elements = urdf_to_dict(data, str(p))
     try:
         return Robot.from_dict(d, name=str(p))
@@ -736,7 +743,9 @@ def export_urdf(robot: Robot) -> str:
     links = ["base_link"] + [f"link{i + 1}" for i in range(n)]
 
     out = ['<?xml version="1.0"?>']
-    out.append(f"<!-- {_comment(robot.name)}: exported by robocell from a {robot.convention} robot description. -->")
+    out.append(
+        f"<!-- {_comment(robot.name)}: exported by robocell from a {robot.convention} robot description. -->"
+    )
     out.append("<!-- Units m, rad, kg. Link i frame: joint i's axis is its z axis (URDF needs the axis -->")
     out.append(
         "<!-- through the child link origin); acceleration limits, motors and gravity are not in URDF. -->"

@@ -107,8 +107,8 @@ fn at(doc: &Document, path: &str, e: MotionError) -> MotionError {
         MotionError::Doc(d) => MotionError::Doc(d),
         other => {
             let m = other.to_string();
-            let field = field_named(&m).unwrap_or(path);
-            MotionError::Doc(doc.error_at(field, m))
+            let field = field_named(&m).unwrap_or(path).to_string();
+            MotionError::Doc(doc.error_at(&field, m))
         }
     }
 }

@@ -87,8 +87,9 @@ fn parse_count(s: &str) -> std::result::Result<u64, String> {
             let v = pair.get(1).copied().unwrap_or(pair[0]);
             total = total.checked_add(parse_count(v)?).ok_or_else(|| {
                 format!(
-                    "the counts of `{}` add up to too many tokens",
-                    robocell_doc::clip(s)
+                    "`{}` adds up to more than {} tokens",
+                    robocell_doc::clip(s),
+                    u64::MAX
                 )
             })?;
         }
@@ -127,10 +128,15 @@ pub fn parse(text: &str, file: &str) -> Result<Net> {
             line: Some(p.row as usize),
             column: Some(p.col as usize),
             path: String::new(),
-            message: format!(
-                "not well-formed XML: {}",
-                robocell_doc::clip_quoted(&e.to_string())
-            ),
+            message: match e {
+                roxmltree::Error::DtdDetected => {
+                    "a DOCTYPE is not allowed in a PNML file (DTDs and entities are refused)".into()
+                }
+                e => format!(
+                    "not well-formed XML: {}",
+                    robocell_doc::clip_quoted(&e.to_string())
+                ),
+            },
         })
     })?;
     let root = doc.root_element();

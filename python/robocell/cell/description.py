@@ -372,8 +372,10 @@ def parse_cell(text: str, file: str, base_dir: Path | None = None) -> LoadedCell
     value_json, marks = _native.parse_document_located(text, file)
     data = json.loads(value_json)
     if not isinstance(data, dict):
-        got = "nothing (the file is empty)" if data is None else "a list" if isinstance(data, list) else "a single value"
-        raise located_error(file, marks, "", f"a cell file must be a mapping of fields (name, robot, equipment, route …), got {got}")
+        got = "a list" if isinstance(data, list) else "one value"
+        got = "nothing (the file is empty)" if data is None else got
+        what = "a mapping of fields (name, robot, equipment, route …)"
+        raise located_error(file, marks, "", f"a cell file must be {what}, got {got}")
     try:
         cell = Cell.model_validate(data)
     except ValidationError as err:
@@ -497,10 +499,12 @@ def _check_robot_models(lc: LoadedCell) -> None:
         if Path(model).suffix:
             if not (lc.base_dir / model).is_file():
                 raise lc.error(
-                    f"{where}.model", f"no robot file `{clip(model)}` (paths are relative to the cell file's folder)"
+                    f"{where}.model",
+                    f"no robot file `{clip(model)}` (paths are relative to the cell file's folder)",
                 )
         elif model not in models.names():
-            raise lc.error(f"{where}.model", f"no robot `{clip(model)}` in the zoo; known: {', '.join(models.names())}")
+            known = ", ".join(models.names())
+            raise lc.error(f"{where}.model", f"no robot `{clip(model)}` in the zoo; known: {known}")
 
 
 def _check_grippers(lc: LoadedCell, ids: dict[str, int]) -> None:

@@ -75,7 +75,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if os.environ.get("ROBOCELL_DEBUG"):
             raise
         what = "out of memory" if isinstance(err, MemoryError) else "input nested too deeply"
-        print(f"robocell: error: {what}; the input is too large for this machine (docs/limits.md)", file=sys.stderr)
+        print(f"robocell: error: {what}; the input is too large (docs/limits.md)", file=sys.stderr)
         return EXIT_USER_ERROR
     except KeyboardInterrupt:
         print("robocell: interrupted", file=sys.stderr)

@@ -95,10 +95,11 @@ def read_csv(
     if extra:
         raise table.error(1, f"unknown column `{clip(extra[0])}`; valid columns: {', '.join(known)}")
     if len(table.rows) > max_samples:
-        raise table.error(None, f"{len(table.rows)} poses, more than the limit of {max_samples} (--max-samples)")
+        n = len(table.rows)
+        raise table.error(None, f"{n} poses, more than the limit of {max_samples} (--max-samples)")
     ts, poses = [], []
     for ln, row in table.rows:
-        rec = dict(zip(header, row))
+        rec = dict(zip(header, row, strict=True))
         vals = [rec["x"], rec["y"], rec["z"]] + ([rec[n] for n in names] if has_angles else [])
         ts.append(rec["t"])
         poses.append(_pose(vals, conv, deg, 1e-3 if mm else 1.0, f"{path}:{ln}"))
@@ -136,7 +137,9 @@ def read_yaml(path: Path, max_samples: int = MAX_PATH_SAMPLES) -> tuple[np.ndarr
     return ts, poses, q0
 
 
-def _poses(doc: Doc, raw: Any, conv: str, deg: bool, scale: float, max_samples: int) -> tuple[np.ndarray, np.ndarray]:
+def _poses(
+    doc: Doc, raw: Any, conv: str, deg: bool, scale: float, max_samples: int
+) -> tuple[np.ndarray, np.ndarray]:
     if not isinstance(raw, list):
         raise doc.error("poses", "expected a list of poses {t, xyz, angles}")
     if len(raw) > max_samples:
@@ -164,12 +167,14 @@ def _segments(
         where = f"segments[{i}]"
         doc.mapping(where, s, _SEGMENT_FIELDS, required=("from", "to", "duration"))
         kind = doc.choice(f"{where}.type", s.get("type", "line"), ("line", "arc"))
-        a = _pose(_six_or_three(doc, f"{where}.from", s["from"]), conv, deg, scale, f"{doc.file}: at `{where}.from`")
-        b = _pose(_six_or_three(doc, f"{where}.to", s["to"]), conv, deg, scale, f"{doc.file}: at `{where}.to`")
+        ends = [_six_or_three(doc, f"{where}.{k}", s[k]) for k in ("from", "to")]
+        a, b = (_pose(v, conv, deg, scale, f"{doc.file}: at `{where}`") for v in ends)
         dur = doc.number(f"{where}.duration", s["duration"], positive=True)
         n = doc.count(f"{where}.samples", s.get("samples", 21), 2, max_samples, "raise it with --max-samples")
         if len(ts_all) + n > max_samples:
-            raise doc.error(f"{where}.samples", f"the path would have more than {max_samples} poses (--max-samples)")
+            raise doc.error(
+                f"{where}.samples", f"the path would have more than {max_samples} poses (--max-samples)"
+            )
         law = doc.choice(f"{where}.law", s.get("law", "cosine"), ("linear", "cosine"))
         if kind == "line":
             t, p = _native.ik_line(a, b, dur, n, law)

@@ -136,7 +136,8 @@ def read_motion(
     if not isinstance(top, dict):
         raise doc.error("", "a motion file must be a mapping with `type: quintic` or `type: samples`")
     kind = doc.choice("type", top.get("type"), tuple(_FIELDS))
-    doc.mapping("", top, _FIELDS[kind], required=_FIELDS[kind][2:4] if kind == "samples" else ("q0", "q1", "T"))
+    required = ("t", "q") if kind == "samples" else ("q0", "q1", "T")
+    doc.mapping("", top, _FIELDS[kind], required=required)
     try:
         payload = Payload.coerce(top.get("payload"))
     except InputError as e:
@@ -169,7 +170,7 @@ def _samples(
 ) -> SampledMotion:
     t = np.asarray(doc.numbers("t", top["t"]))
     if len(t) > max_samples:
-        raise doc.error("t", f"{len(t)} samples, more than the limit of {max_samples} (raise it with --max-samples)")
+        raise doc.error("t", f"{len(t)} samples, more than the limit of {max_samples} (--max-samples)")
     raw = top["q"]
     if isinstance(raw, list) and raw and not isinstance(raw[0], list):
         raw = [[v] for v in raw]
@@ -179,7 +180,8 @@ def _samples(
     bad = np.flatnonzero(np.diff(t) <= 0)
     if bad.size:
         i = int(bad[0]) + 1
-        raise doc.error(f"t[{i}]", f"times must increase: t[{i}] = {t[i]:g} s after t[{i - 1}] = {t[i - 1]:g} s")
+        msg = f"times must increase: t[{i}] = {t[i]:g} s after t[{i - 1}] = {t[i - 1]:g} s"
+        raise doc.error(f"t[{i}]", msg)
     k = _scale(doc, top.get("units"), prismatic, q.shape[1], "q")
     q = q * k
     if "qd" in top and "qdd" in top:
@@ -209,7 +211,7 @@ def _from_motion_plan(p: Path, prismatic: list[bool] | None, max_samples: int) -
         raise InputError(f"{p}: the plan has {spline.n_joints} joints, the robot has {len(prismatic)}")
     n = max(int(plan.samples), 3)
     if n > max_samples:
-        raise InputError(f"{p}: at `samples`: {n} is too large: the limit is {max_samples} (raise it with --max-samples)")
+        raise InputError(f"{p}: at `samples`: {n} is too large: the limit is {max_samples} (--max-samples)")
     t = np.linspace(0.0, spline.duration, n)
     q, qd, qdd = spline.sample(t)
     return SampledMotion(
@@ -225,7 +227,8 @@ def _read_csv(p: Path, prismatic: list[bool] | None, max_samples: int) -> Sample
     if len(table.rows) < 1:
         raise table.error(None, "a motion CSV needs a header `t,q1,...` and at least one row")
     if len(table.rows) > max_samples:
-        raise table.error(None, f"{len(table.rows)} samples, more than the limit of {max_samples} (--max-samples)")
+        n = len(table.rows)
+        raise table.error(None, f"{n} samples, more than the limit of {max_samples} (--max-samples)")
     data = np.array([r for _, r in table.rows], dtype=float)
     t = data[:, 0]
     bad = np.flatnonzero(np.diff(t) <= 0)

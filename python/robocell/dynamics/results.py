@@ -47,7 +47,8 @@ def _inertia_matrix(value: ArrayLike) -> Array:
         )
     if moments[0] + moments[1] < moments[2] - tol:
         raise InputError(
-            f"payload inertia is not a rigid body's: principal moments {', '.join(f'{v:.6g}' for v in moments)} "
+            "payload inertia is not a rigid body's: principal moments "
+            f"{', '.join(f'{v:.6g}' for v in moments)} "
             "break I1 + I2 ≥ I3"
         )
     return m

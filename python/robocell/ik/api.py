@@ -52,7 +52,9 @@ def _rigid(a: Array, what: str = "T") -> Array:
         if not np.all(np.isfinite(m)):
             raise InputError(f"{name} has a value that is not finite")
         if np.abs(m[3] - (0.0, 0.0, 0.0, 1.0)).max() > 1e-9:
-            raise InputError(f"{name} is not a rigid transform: its last row must be [0, 0, 0, 1], got {m[3].tolist()}")
+            raise InputError(
+                f"{name} is not a rigid transform: its last row must be [0, 0, 0, 1], got {m[3].tolist()}"
+            )
         r = m[:3, :3]
         err = float(np.abs(r.T @ r - np.eye(3)).max())
         if err > RIGID_TOLERANCE or np.linalg.det(r) < 0:

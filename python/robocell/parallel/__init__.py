@@ -629,7 +629,11 @@ class NPod:
         if p.size != 3 or t.size != 3:
             raise InputError("position and triple need 3 values each")
         pts, phi = self._n.textbook_joints([float(x) for x in p], [float(x) for x in t])
-        return np.asarray(pts), np.asarray(phi)
+        pts, phi = np.asarray(pts), np.asarray(phi)
+        if np.all(np.isfinite(p)) and np.all(np.isfinite(t)) and not np.all(np.isfinite(pts)):
+            # NaN is not an answer: the triple names no orientation (cos² sums above 1).
+            raise InputError(f"no orientation has the angle triple {t.tolist()} rad: the joints are undefined")
+        return pts, phi
 
     def cone_angles(self, pose: Pose | ArrayLike, orientation: str = "axis_angles") -> NDArray[np.float64]:
         """Angles (n, 2) rad between each leg and its [base, platform] joint axis."""
