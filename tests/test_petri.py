@@ -263,10 +263,9 @@ def test_builder_errors_name_the_element() -> None:
     with pytest.raises(ModelError, match="unknown place `b` in inputs of transition `t`"):
         net.analyze()
     net2 = Net("bad2")
-    net2.add_place("a", -1)
-    net2.add_transition("t", inputs={"a": 1})
-    with pytest.raises(ModelError, match="negative"):
-        net2.reachability()
+    # a negative count is refused at the call that gives it (the API boundary, docs/limits.md)
+    with pytest.raises(ValueError, match="`tokens` = -1 must be ≥ 0"):
+        net2.add_place("a", -1)
 
 
 def test_inhibitor_read_capacity_from_python() -> None:

@@ -117,7 +117,9 @@ fn at(doc: &Document, path: &str, e: MotionError) -> MotionError {
 fn field_named(message: &str) -> Option<&str> {
     let head = message.split([' ', ':']).next()?;
     let root = head.split('[').next()?;
-    matches!(root, "times" | "degrees" | "knots" | "points" | "family").then_some(head)
+    let indexed = head.contains('[') && matches!(root, "times" | "degrees" | "knots" | "points");
+    let unknown_family = root == "family" && message.contains("expected degrees like");
+    (indexed || unknown_family).then_some(head)
 }
 
 fn doc_err(doc: &Document, path: &str, msg: impl Into<String>) -> MotionError {

@@ -243,7 +243,7 @@ fn check_radii(doc: &Document, g: &GeneratorDesc) -> Result<()> {
         } => (base_radius, platform_radius),
     };
     for (name, r) in [("base_radius", rb), ("platform_radius", rp)] {
-        if !(r > 0.0) {
+        if r.is_nan() || r <= 0.0 {
             return Err(doc
                 .error_at(
                     &format!("generator.{name}"),

@@ -288,7 +288,7 @@ pub const MAX_REVOLUTE_LIMIT_RAD: f64 = 4.0 * std::f64::consts::PI;
 fn check_reach(joint: &Joint, doc: &Document, path: &str) -> Result<(), CoreError> {
     let poses = joint.pre.iter().chain(std::iter::once(&joint.post));
     let reach = poses.map(|p| p.p.amax()).fold(0.0_f64, f64::max);
-    if !(reach <= MAX_LENGTH_M) {
+    if reach.is_nan() || reach > MAX_LENGTH_M {
         return Err(doc
             .error_at(
                 path,
