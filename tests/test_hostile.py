@@ -33,7 +33,10 @@ CASES: list[tuple[list[str], str]] = [
     (["petri", "simulate", H.format("petri", "doctype_bomb.pnml"), "--fire", "t"], "DTD"),
     (["traj", H.format("motion", "too_many_segments.yaml")], "the limit is 1000 segments"),
     (["traj", H.format("motion", "huge_samples.yaml")], "the limit is 1000000"),
-    (["npod", H.format("parallel", "generator_huge_legs.yaml")], "the limit is 1000 legs"),
+    (
+        ["npod", H.format("parallel", "generator_huge_legs.yaml"), "examples/platforms/hexapod_motion.yaml"],
+        "the limit is 1000 legs",
+    ),
     (["npod", "examples/platforms/hexapod.yaml", H.format("parallel", "motion_tiny_dt.yaml")], "would need"),
     (["dyn", "two_link_planar", H.format("dynamics", "huge_samples.yaml")], "the limit is 1000000"),
     (["dyn", "two_link_planar", H.format("dynamics", "alias_bomb.yaml")], "more than 4000000 values"),

@@ -632,7 +632,7 @@ class NPod:
         pts, phi = np.asarray(pts), np.asarray(phi)
         if np.all(np.isfinite(p)) and np.all(np.isfinite(t)) and not np.all(np.isfinite(pts)):
             # NaN is not an answer: the triple names no orientation (cos² sums above 1).
-            raise InputError(f"no orientation has the angle triple {t.tolist()} rad: the joints are undefined")
+            raise InputError(f"no orientation has the angle triple {t.tolist()} rad; no joints")
         return pts, phi
 
     def cone_angles(self, pose: Pose | ArrayLike, orientation: str = "axis_angles") -> NDArray[np.float64]:
