@@ -46,7 +46,16 @@ impl fmt::Display for DocError {
         if !self.path.is_empty() {
             write!(f, "at `{}`: ", short_path(&self.path))?;
         }
-        write!(f, "{}", self.message)
+        // One line, always: a parser's message may quote a line break of the input.
+        if self.message.contains(['\n', '\r']) {
+            write!(
+                f,
+                "{}",
+                self.message.replace('\n', "\\n").replace('\r', "\\r")
+            )
+        } else {
+            write!(f, "{}", self.message)
+        }
     }
 }
 
