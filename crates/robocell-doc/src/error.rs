@@ -44,8 +44,30 @@ impl fmt::Display for DocError {
         }
         write!(f, ": ")?;
         if !self.path.is_empty() {
-            write!(f, "at `{}`: ", self.path)?;
+            write!(f, "at `{}`: ", short_path(&self.path))?;
         }
-        write!(f, "{}", self.message)
+        // One line, always: a parser's message may quote a line break of the input.
+        if self.message.contains(['\n', '\r']) {
+            write!(
+                f,
+                "{}",
+                self.message.replace('\n', "\\n").replace('\r', "\\r")
+            )
+        } else {
+            write!(f, "{}", self.message)
+        }
     }
+}
+
+/// Longest field path shown, in characters: a deeper one keeps its last part.
+const MAX_PATH: usize = 80;
+
+/// `path` as shown: whole when short, `…` and its last [`MAX_PATH`] characters when long.
+fn short_path(path: &str) -> std::borrow::Cow<'_, str> {
+    let n = path.chars().count();
+    if n <= MAX_PATH {
+        return path.into();
+    }
+    let tail: String = path.chars().skip(n - MAX_PATH).collect();
+    format!("…{tail}").into()
 }

@@ -30,6 +30,9 @@ use crate::limits::Limits;
 use crate::spline::{family_spec, Spline, SplineSpec};
 use crate::time_scaling::{scale_to_limits, ScaleMode};
 
+/// Most samples a plan may ask for (`samples:`; docs/limits.md).
+pub const MAX_PLAN_SAMPLES: usize = 1_000_000;
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Ends {
@@ -97,11 +100,26 @@ pub fn parse_plan(text: &str, file: &str) -> Result<Plan> {
     plan_document(&doc)
 }
 
+/// A spline error located in the plan: at the field its message names
+/// (`times[3] = …`, `degrees[0] = …`, `family `x`: …`), else at `path`.
 fn at(doc: &Document, path: &str, e: MotionError) -> MotionError {
     match e {
         MotionError::Doc(d) => MotionError::Doc(d),
-        other => MotionError::Doc(doc.error_at(path, other.to_string())),
+        other => {
+            let m = other.to_string();
+            let field = field_named(&m).unwrap_or(path).to_string();
+            MotionError::Doc(doc.error_at(&field, m))
+        }
     }
+}
+
+/// The plan field a message starts with, if any.
+fn field_named(message: &str) -> Option<&str> {
+    let head = message.split([' ', ':']).next()?;
+    let root = head.split('[').next()?;
+    let indexed = head.contains('[') && matches!(root, "times" | "degrees" | "knots" | "points");
+    let unknown_family = root == "family" && message.contains("expected degrees like");
+    (indexed || unknown_family).then_some(head)
 }
 
 fn doc_err(doc: &Document, path: &str, msg: impl Into<String>) -> MotionError {
@@ -350,6 +368,19 @@ fn plan_document(doc: &Document) -> Result<Plan> {
             doc,
             "samples",
             format!("samples = {samples}; need at least 2"),
+        ));
+    }
+    if samples > MAX_PLAN_SAMPLES {
+        return Err(doc_err(
+            doc,
+            "samples",
+            format!(
+                "samples = {samples} would need {} MB of samples; the limit is {MAX_PLAN_SAMPLES}",
+                samples
+                    .saturating_mul(joints.len().max(1))
+                    .saturating_mul(32)
+                    / 1_000_000
+            ),
         ));
     }
     Ok(Plan {

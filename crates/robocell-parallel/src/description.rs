@@ -46,6 +46,9 @@ use crate::motion::quintic_law;
 use crate::orientation::Orientation;
 use crate::platform::{JointCone, NPod, Pose};
 
+/// Most samples of a motion on the quintic law (`dt` over the motion; docs/limits.md).
+pub const MAX_MOTION_SAMPLES: usize = 1_000_000;
+
 #[derive(Debug, Clone, Copy, Deserialize, JsonSchema)]
 #[serde(rename_all = "lowercase")]
 enum LengthUnit {
@@ -215,6 +218,43 @@ fn orientation(
     }
 }
 
+/// A generator's radii are lengths > 0 (named at their own field, not as a leg-length
+/// problem of the layout they would give).
+fn check_radii(doc: &Document, g: &GeneratorDesc) -> Result<()> {
+    let (rb, rp) = match *g {
+        GeneratorDesc::GoughStewart {
+            base_radius,
+            platform_radius,
+            ..
+        }
+        | GeneratorDesc::SixThree {
+            base_radius,
+            platform_radius,
+            ..
+        }
+        | GeneratorDesc::ThreeThree {
+            base_radius,
+            platform_radius,
+        }
+        | GeneratorDesc::Npod {
+            base_radius,
+            platform_radius,
+            ..
+        } => (base_radius, platform_radius),
+    };
+    for (name, r) in [("base_radius", rb), ("platform_radius", rp)] {
+        if r.is_nan() || r <= 0.0 {
+            return Err(doc
+                .error_at(
+                    &format!("generator.{name}"),
+                    format!("{name} = {r} must be > 0 (a circle's radius)"),
+                )
+                .into());
+        }
+    }
+    Ok(())
+}
+
 /// Read a platform file.
 pub fn read_platform(path: &Path) -> Result<NPod> {
     platform_from_doc(&Document::read(path)?)
@@ -309,6 +349,7 @@ pub fn platform_from_doc(doc: &Document) -> Result<NPod> {
                     )
                     .into());
             };
+            check_radii(doc, g)?;
             let layout = |rb: f64, rp: f64| Layout {
                 base_radius: rb * lu,
                 platform_radius: rp * lu,
@@ -495,6 +536,19 @@ pub fn motion_from_doc(doc: &Document) -> Result<MotionTable> {
             if !(dt > 0.0) {
                 return Err(doc
                     .error_at("dt", format!("dt = {dt} s must be > 0"))
+                    .into());
+            }
+            let span = rows.last().map_or(0.0, |r| r.0) - rows[0].0;
+            let needed = (span / dt).ceil() + 1.0;
+            if needed > MAX_MOTION_SAMPLES as f64 {
+                return Err(doc
+                    .error_at(
+                        "dt",
+                        format!(
+                            "dt = {dt:e} s over {span} s would need {needed:e} samples; \
+                             the limit is {MAX_MOTION_SAMPLES} (use a larger dt)"
+                        ),
+                    )
                     .into());
             }
             quintic_law(&rows, dt).map_err(|e| doc.error_at("points", e.to_string()))?
