@@ -185,7 +185,7 @@ fn minimal(rows: Vec<FarkasRow>, unchanged: usize, deadline: &Deadline) -> Optio
     let mut keep = vec![true; rows.len()];
     for i in 0..rows.len() {
         // Each i scans many rows: read the clock often.
-        if i % 64 == 0 && deadline.expired() {
+        if i & 63 == 0 && deadline.expired() {
             return None;
         }
         let from = if i < unchanged { unchanged } else { 0 };

@@ -124,7 +124,7 @@ pub fn coverability_within(
     'work: while let Some(s) = stack.pop() {
         work += 1;
         // A node costs a walk over its ancestors: read the clock often.
-        if work % 64 == 0 && deadline.expired() {
+        if work & 63 == 0 && deadline.expired() {
             complete = false;
             break 'work;
         }
