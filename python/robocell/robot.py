@@ -279,6 +279,8 @@ class Robot(IKMethods, DynamicsMethods):
         robot was loaded from, to draw its visual meshes instead of capsules."""
         from robocell.view import ViewDisplay, robot_scene
 
+        if urdf is not None and not Path(urdf).is_file():
+            raise InputError(f"urdf: no file `{str(urdf)[:80]}` (the URDF this robot was loaded from)")
         return ViewDisplay(robot_scene(self, None if q is None else _vector(q, self.n), urdf=urdf))
 
 

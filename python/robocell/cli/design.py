@@ -53,8 +53,8 @@ def _bar(done: int, budget: int, best: float | None, elapsed: float) -> None:
 
 
 def design(args: argparse.Namespace) -> int:
-    import shutil
-
+    from robocell.cell.description import load_cell
+    from robocell.design.candidate import the_design
     from robocell.design.report import write_design
     from robocell.design.search import design_search
     from robocell.errors import InputError
@@ -63,11 +63,11 @@ def design(args: argparse.Namespace) -> int:
     store = out / "design.sqlite"
     if out.exists() and not out.is_dir():
         raise InputError(f"{out} exists and is not a directory; choose another --out")
-    if out.is_dir() and any(out.iterdir()):
-        if args.force:
-            shutil.rmtree(out)
-        elif not store.exists():
-            raise InputError(f"{out} is not empty and holds no design search; use another --out or --force")
+    if out.is_dir() and any(out.iterdir()) and not args.force and not store.exists():
+        raise InputError(f"{out} is not empty and holds no design search; use another --out or --force")
+    the_design(load_cell(args.cell))  # a bad cell file or design: block stops here, nothing written
+    if args.force and store.exists():
+        store.unlink()  # a fresh search; robocell writes over its own files, never removes others
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     res = design_search(
