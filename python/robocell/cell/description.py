@@ -22,8 +22,8 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError, model_validator
 
 from robocell import _native
-from robocell.design.space import Design
 from robocell._reader import clip, read_text
+from robocell.design.space import Design
 from robocell.errors import ModelError
 
 Direction = Literal["+X", "-X", "+Y", "-Y", "+Z", "-Z"]
