@@ -26,7 +26,10 @@ CASES: list[tuple[list[str], str]] = [
     (["convert", H.format("robot", "alias_bomb.yaml"), "--to", "modified"], "more than 4000000 values"),
     (["ik", H.format("robot", "alias_bomb.yaml"), "--pose", "0.5,0.1,0.4"], "more than 4000000 values"),
     (["lagrange", H.format("robot", "alias_bomb.yaml")], "more than 4000000 values"),
-    (["view", H.format("robot", "alias_bomb.yaml"), "--no-open", "-o", "hostile-never-written.html"], "more than 4000000 values"),
+    (
+        ["view", H.format("robot", "alias_bomb.yaml"), "--no-open", "-o", "hostile-never-written.html"],
+        "more than 4000000 values",
+    ),
     (["cell", "check", H.format("cell", "alias_bomb.yaml")], "more than 4000000 values"),
     (["cell", "run", H.format("cell", "deep_block.yaml"), "--out", "{tmp}"], "nested more than 128"),
     (["petri", "analyze", H.format("petri", "deep_pages.pnml")], "nested more than 128"),
