@@ -359,6 +359,11 @@ def _chromium() -> str | None:
 
 
 def _run_chromium(exe: str, page: Path, tmp: Path, *extra: str) -> subprocess.CompletedProcess[str]:
+    return run_chromium_at(exe, page.as_uri(), tmp, *extra)
+
+
+def run_chromium_at(exe: str, uri: str, tmp: Path, *extra: str) -> subprocess.CompletedProcess[str]:
+    """Headless Chromium with software WebGL on ``uri`` (a page, with a #fragment if any)."""
     cmd = [
         exe,
         "--headless",
@@ -375,7 +380,7 @@ def _run_chromium(exe: str, page: Path, tmp: Path, *extra: str) -> subprocess.Co
         "--enable-logging=stderr",
         "--v=0",
         *extra,
-        page.as_uri(),
+        uri,
     ]
     env = {**os.environ, "HOME": str(tmp)}
     return subprocess.run(cmd, capture_output=True, text=True, timeout=180, env=env)

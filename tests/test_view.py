@@ -8,7 +8,6 @@ several-robot net's labels do not overlap, the demo report is small and quick.""
 from __future__ import annotations
 
 import json
-import os
 import re
 from pathlib import Path
 
@@ -283,27 +282,10 @@ def _page_test(exe: str, page: Path, tmp: Path, fragment: str, *extra: str) -> d
 
 
 def _run_chromium_uri(exe: str, uri: str, tmp: Path, *extra: str):
-    """As test_cell_report._run_chromium, for a URI with a fragment, with software WebGL."""
-    import subprocess
+    """test_cell_report's Chromium run (software WebGL), for a URI with a fragment."""
+    from test_cell_report import run_chromium_at
 
-    cmd = [
-        exe,
-        "--headless",
-        "--no-sandbox",
-        *SWIFTSHADER,
-        "--disable-background-networking",
-        "--disable-component-update",
-        "--disable-sync",
-        "--no-first-run",
-        "--disable-extensions",
-        f"--user-data-dir={tmp / 'profile'}",
-        "--enable-logging=stderr",
-        "--v=0",
-        *extra,
-        uri,
-    ]
-    env = {**os.environ, "HOME": str(tmp)}
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=90, env=env)
+    return run_chromium_at(exe, uri, tmp, *extra)
 
 
 def test_page_poses_equal_fk_of_the_planned_joint_values(chromium, tmp_path, demo, demo_page, demo_dict):

@@ -464,7 +464,7 @@ def check_references(lc: LoadedCell) -> None:
             raise lc.error(f"route[{k}]", f"`{m}` is a {c.equipment[ids[m]].kind}, the route lists machines")
     if len(set(c.route)) != len(c.route):
         raise lc.error("route", "a machine appears twice in the route")
-    _check_devices(lc, ids)
+    _check_devices(lc)
     for key, kind in (("input", "input_store"), ("output", "output_store")):
         eid = getattr(c, key)
         if eid not in ids:
@@ -497,7 +497,7 @@ def check_references(lc: LoadedCell) -> None:
     _check_zone_groups(lc)
 
 
-def _check_devices(lc: LoadedCell, ids: dict[str, int]) -> None:
+def _check_devices(lc: LoadedCell) -> None:
     """A machine's own unloader serves the last machine of the route (the part leaves the
     cell through it), a loader the first; only machines have them."""
     c = lc.cell
@@ -514,7 +514,6 @@ def _check_devices(lc: LoadedCell, ids: dict[str, int]) -> None:
                     f"{where} machine of the route (the part {'leaves' if pos else 'enters'} "
                     f"the cell through it); the route is {', '.join(c.route)}",
                 )
-    _ = ids
 def _check_places(lc: LoadedCell) -> None:
     """Two pieces of equipment cannot stand at the same place (same frame origin)."""
     seen: dict[tuple[float, float, float], int] = {}

@@ -150,7 +150,7 @@ def travel_times(lc: LoadedCell, branch: int | None = None, any_loaded: bool = F
     q0 = posture(lc, robot)
     chosen = branch if branch is not None else preferred_branch(robot, q0)
     cover = custom_cycle(c, _covering_order(st))
-    stations, sols = solve_stations(lc, robot, cover, q0, [], None, chosen, (vmax, amax))
+    _, sols = solve_stations(lc, robot, cover, q0, [], None, chosen, (vmax, amax))
     lim = JointLimits(robot.qlim, ~np.asarray(robot.prismatic, dtype=bool), vmax, amax)
     boxes = cell_boxes(lc)
     n = len(st.ids)
@@ -180,7 +180,6 @@ def travel_times(lc: LoadedCell, branch: int | None = None, any_loaded: bool = F
     place = np.full(n, g.open_time)
     processing = np.array([lc.equipment(mid).processing_time for mid in c.route], float)
     ms = {"travel_times": (time.perf_counter() - t0) * 1e3}
-    _ = stations
     return TravelTimes(st, empty, loaded, pick, place, processing, chosen, moves, ms)
 
 

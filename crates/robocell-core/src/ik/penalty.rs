@@ -26,7 +26,7 @@
 //! `converged` is true only when the search stopped by its own test (δ or no further
 //! decrease) and `√R ≤ tolerance` at the answer. The criterion mixes lengths (m²) and
 //! direction cosines, and the six elements do not fix the orientation on their own
-//! (spec §6); the result also gives the position residual |p* − p(q)| in metres. It is
+//! (textbook §8.3); the result also gives the position residual |p* − p(q)| in metres. It is
 //! what students are taught and is kept measurable here. Use [`super::ikine_lm`] for
 //! production.
 
