@@ -27,8 +27,6 @@ from robocell.view import (
 from robocell.view.html import meshcat_bundle, view_page
 from test_cell_report import _chromium, _console_errors, _run_chromium
 
-SWIFTSHADER = ("--use-angle=swiftshader", "--enable-unsafe-swiftshader")
-
 
 @pytest.fixture(scope="module")
 def demo(root):
