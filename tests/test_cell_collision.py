@@ -86,10 +86,11 @@ def test_a_pillar_on_the_path_is_avoided_or_reported(demo):
     )
     res = plan_cell(parse_cell(text, "pillar.yaml", DEMO.parent))
     again = next(p for p in res.plan.moves if (p.move.source, p.move.target) == ("H1", "TO1"))
-    old = next(v for v in again.variants if v.label.split(" (")[0] == pm.chosen.label.split(" (")[0])
     pillar = Box("pillar", np.eye(4), np.array(lo) / 1000, np.array(hi) / 1000)
     # the old choice now collides with the pillar (checked independently on its samples)
+    old = pm.chosen
     assert BoxSet([pillar]).depths(old.tool_xyz, np.zeros(len(old.t))).max() > 0
+    assert first_collision(demo.plan.robot, old.t, old.q, old.tool_xyz, BoxSet([pillar]), 0.02) is not None
     if again.chosen.collision is None:
         xyz = again.chosen.tool_xyz
         assert BoxSet([pillar]).depths(xyz, np.full(len(xyz), 0.02)).max() <= 0

@@ -46,6 +46,25 @@ def _is_complex(value: Any, depth: int = 0) -> bool:
     return False
 
 
+def _plain(values: Iterable[Any]) -> bool:
+    """True when no value can break the contract: no complex value, no negative or
+    beyond-64-bit integer (what :func:`_check_arguments` would refuse, or accept only
+    for parameters that are not counts)."""
+    for v in values:
+        t = type(v)
+        if t is float or t is str or t is bool or v is None:
+            continue
+        if t is int:
+            if v < 0 or v >= 2**63:
+                return False
+        elif t is np.ndarray:
+            if v.dtype.kind == "c":
+                return False
+        elif _is_complex(v) or isinstance(v, (int, np.integer)):
+            return False
+    return True
+
+
 def _int_params(fn: Callable[..., Any]) -> tuple[inspect.Signature | None, frozenset[str]]:
     try:
         sig = inspect.signature(fn)
@@ -94,7 +113,10 @@ def checked(fn: Callable[..., Any], where: str) -> Callable[..., Any]:
 
     @functools.wraps(fn)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
-        _check_arguments(where, sig, ints, args, kwargs)
+        # Binding the signature costs microseconds on every call (internal calls too):
+        # only arguments that could break the contract are bound and named.
+        if not _plain(args) or (kwargs and not _plain(kwargs.values())):
+            _check_arguments(where, sig, ints, args, kwargs)
         try:
             return fn(*args, **kwargs)
         except RobocellError:

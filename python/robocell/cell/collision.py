@@ -149,14 +149,15 @@ def first_collision(
         bi, k = min(hit.tolist(), key=lambda h: h[1])
         found.append(Collision(boxes.boxes[bi].name, "tool", float(t[k]), tool_xyz[k], float(d[bi, k])))
     idx = np.unique(np.linspace(0, len(t) - 1, min(len(t), SKELETON_SAMPLES)).round().astype(int))
-    s = np.linspace(0.0, 1.0, SEGMENT_POINTS)[None, :, None]
-    pts, when = [], []
-    for k in idx:
-        chain = np.vstack([robot.fkine_all(q[k])[1:, :3, 3], tool_xyz[k]])  # frame 1 … n, tool
-        seg = chain[:-1, None, :] + s * (chain[1:, None, :] - chain[:-1, None, :])
-        pts.append(seg.reshape(-1, 3))
-        when.append(np.full(len(pts[-1]), k))
-    P, K = np.vstack(pts), np.concatenate(when)
+    qk = np.ascontiguousarray(q[idx], dtype=np.float64)
+    # frame 1 … n and the tool of every sampled configuration, (S, n + 1, 3); the rows
+    # are the planner's own joint vectors, so the native call skips the API checks
+    frames = np.stack([robot._native.fkine_all(row)[1:, :3, 3] for row in qk])
+    chain = np.concatenate([frames, tool_xyz[idx][:, None, :]], axis=1)
+    s = np.linspace(0.0, 1.0, SEGMENT_POINTS)[None, None, :, None]
+    seg = chain[:, :-1, None, :] + s * (chain[:, 1:, None, :] - chain[:, :-1, None, :])
+    P = seg.reshape(-1, 3)
+    K = np.repeat(idx, seg.shape[1] * SEGMENT_POINTS)
     d = boxes.depths(P, np.full(len(P), clearance))
     hit = np.argwhere(d > 0)
     if hit.size:

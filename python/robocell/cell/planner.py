@@ -31,6 +31,7 @@ from robocell.cell.description import ZONE_GROUPS, Direction, Equipment, Gripper
 from robocell.cell.geometry import StationPoints, direction, frame_pose, length_scale, station_points
 from robocell.cell.scenes import Move, Operation, ServiceCycle
 from robocell.cell.turns import JointLimits, TurnPlan, choose_turns, cycle_visits
+from robocell.dynamics.results import Payload
 from robocell.errors import ConvergenceError, RobocellError
 from robocell.motion import CartesianPath, Spline
 from robocell.robot import Robot
@@ -356,7 +357,8 @@ def robot_reach(robot: Robot, samples: int = 4096) -> float:
 
 
 # ---- one move -------------------------------------------------------------------------
-def _payload(lc: LoadedCell, move: Move) -> dict[str, Any]:
+def _payload(lc: LoadedCell, move: Move) -> Payload:
+    """The mounted grippers and the parts they hold, as one rigid body at the tool (kg, m)."""
     c = lc.cell
     ls = length_scale(c.units)
     mass, com = 0.0, np.zeros(3)
@@ -369,7 +371,7 @@ def _payload(lc: LoadedCell, move: Move) -> dict[str, Any]:
     for _, held in move.holding:
         if held is not None:
             mass += c.part.blank_mass if held == "blank" else c.part.finished_mass
-    return {"mass": mass, "com": (com / mass if mass > 0 else com).tolist()}
+    return Payload(mass, com / mass if mass > 0 else com)
 
 
 def _knot_times(qs: Array, vmax: Array, knots: int) -> Array:
@@ -393,7 +395,7 @@ def plan_variant(
     qs: Array,
     vmax: Array,
     amax: Array,
-    payload: dict[str, Any],
+    payload: Payload,
     samples: int,
     mode: str = "uniform",
 ) -> Variant:
@@ -443,7 +445,7 @@ def plan_straight(
     points: list[PointSolution],
     vmax: Array,
     amax: Array,
-    payload: dict[str, Any],
+    payload: Payload,
     lc: LoadedCell,
     samples: int,
 ) -> Variant:
@@ -469,7 +471,7 @@ def _variant(
     q: Array,
     qd: Array,
     qdd: Array,
-    payload: dict[str, Any],
+    payload: Payload,
 ) -> Variant:
     tau = robot.rne(q, qd, qdd, payload=payload)
     xyz = robot.fkine(q)[:, :3, 3]

@@ -47,21 +47,25 @@ def _rigid(a: Array, what: str = "T") -> Array:
     if a.shape[-2:] != (4, 4):
         raise InputError(f"{what} must have shape (4, 4) or (N, 4, 4), got {a.shape}")
     batch = a.reshape(-1, 4, 4)
-    for k, m in enumerate(batch):
+    r = batch[:, :3, :3]
+    row_err = np.abs(batch[:, 3] - (0.0, 0.0, 0.0, 1.0)).max(axis=1)
+    orth_err = np.abs(np.swapaxes(r, 1, 2) @ r - np.eye(3)).max(axis=(1, 2))
+    det = np.linalg.det(r)
+    bad = ~np.isfinite(batch).all(axis=(1, 2)) | (row_err > 1e-9) | (orth_err > RIGID_TOLERANCE) | (det < 0)
+    if bad.any():  # the first bad matrix, in words (vectorised test, scalar message)
+        k = int(np.argmax(bad))
+        m = batch[k]
         name = what if a.ndim == 2 else f"{what}[{k}]"
         if not np.all(np.isfinite(m)):
             raise InputError(f"{name} has a value that is not finite")
-        if np.abs(m[3] - (0.0, 0.0, 0.0, 1.0)).max() > 1e-9:
+        if row_err[k] > 1e-9:
             raise InputError(
                 f"{name} is not a rigid transform: its last row must be [0, 0, 0, 1], got {m[3].tolist()}"
             )
-        r = m[:3, :3]
-        err = float(np.abs(r.T @ r - np.eye(3)).max())
-        if err > RIGID_TOLERANCE or np.linalg.det(r) < 0:
-            raise InputError(
-                f"{name} is not a rigid transform: its rotation block is not orthonormal with det +1 "
-                f"(‖RᵀR − I‖ = {err:.3g}, det = {np.linalg.det(r):.6g})"
-            )
+        raise InputError(
+            f"{name} is not a rigid transform: its rotation block is not orthonormal with det +1 "
+            f"(‖RᵀR − I‖ = {orth_err[k]:.3g}, det = {det[k]:.6g})"
+        )
     return a
 
 
