@@ -34,6 +34,7 @@ def main() -> None:
         runs = []
         for _ in range(5):
             planner._SPLINES.clear()  # cold: nothing planned by an earlier run is reused
+            planner._DURATIONS.clear()
             t = time.perf_counter()
             r = plan_cell(path)
             runs.append(((time.perf_counter() - t) * 1e3, r.phases_ms))

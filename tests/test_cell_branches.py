@@ -11,7 +11,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from robocell.cell import parse_cell, plan_cell
 from robocell.cell.branches import rest_to_rest_time, solve_on_branch
+from robocell.cell.description import load_cell
+from robocell.cell.planner import plan_cycle, step_durations
 from robocell.cell.report import render_html
+from robocell.cell.scenes import service_cycle, with_durations
+from robocell.cell.timing import time_cycle
 
 CELLS = Path(__file__).resolve().parents[1] / "examples/cells"
 DEMO = CELLS / "two_machine_cell.yaml"
@@ -99,17 +103,22 @@ def test_branch_posture_keeps_the_posture_branch_and_names_the_better_one(postur
 
 
 def test_best_branch_is_the_default_and_is_best_by_the_planned_cycle(demo, posture):
-    """The branches within 10 % of the best estimate are planned in full; the kept one has
-    the shortest planned cycle, and no note is left that the file could have avoided."""
+    """The branches within 10 % of the best estimate are candidates: each is planned in full
+    or ruled out by a lower bound no shorter than the kept plan; the kept one has the
+    shortest planned cycle, and no note is left that the file could have avoided."""
     assert demo.ok
     planned = {
         b.branch: b.metrics["planned_cycle_time"]
         for b in demo.plan.branches
         if "planned_cycle_time" in b.metrics
     }
-    assert len(planned) >= 2
+    bounds = {
+        b.branch: b.metrics["cycle_time_bound"] for b in demo.plan.branches if "cycle_time_bound" in b.metrics
+    }
+    assert len(planned) + len(bounds) >= 2 and not set(planned) & set(bounds)
     [chosen] = [b.branch for b in demo.plan.branches if b.chosen]
     assert planned[chosen] == pytest.approx(min(planned.values()))
+    assert all(t >= planned[chosen] * (1 - 1e-9) for t in bounds.values())
     assert demo.timing.cycle_time == pytest.approx(planned[chosen])
     robot = demo.plan.robot
     for pm in demo.plan.moves:
@@ -151,3 +160,19 @@ def test_a_posture_whose_branch_misses_points_reports_the_flip():
     reachable = {b.branch: b.reachable for b in res.plan.branches}
     assert reachable[3] is False
     assert "Planner notes" in render_html(res.to_dict())
+
+
+def test_a_branch_bound_is_below_its_planned_cycle_time(demo):
+    """The lower bound that rules a branch out is one: each ruled-out branch, planned in
+    full independently, takes at least its bound and no less than the kept branch."""
+    lc = load_cell(DEMO)
+    cycle = service_cycle(lc.cell, demo.scene)
+    kept = demo.timing.cycle_time
+    ruled_out = {
+        b.branch: b.metrics["cycle_time_bound"] for b in demo.plan.branches if "cycle_time_bound" in b.metrics
+    }
+    assert ruled_out
+    for branch, bound in ruled_out.items():
+        p = plan_cycle(lc, cycle, branch, branches=demo.plan.branches)
+        t = time_cycle(lc.cell, with_durations(cycle, step_durations(lc, p))).cycle_time
+        assert t >= bound * (1 - 1e-9) and t >= kept * (1 - 1e-9)

@@ -519,7 +519,8 @@ def ik_track(
     seed: int = 0,
     posture: list[float] | None = None,
     posture_gain: float = 0.0,
-) -> str: ...
+    solutions: bool = True,
+) -> tuple[tuple[_F64Ik, _F64Ik, _F64Ik, _F64Ik, _F64Ik], str]: ...
 def ik_line(a: _F64Ik, b: _F64Ik, duration: float, samples: int, law: str = "cosine") -> tuple[list[float], _F64Ik]: ...
 def ik_arc(
     a: _F64Ik, via: list[float], b: _F64Ik, duration: float, samples: int, law: str = "cosine"

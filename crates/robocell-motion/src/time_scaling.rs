@@ -173,25 +173,22 @@ fn with_duration(spec: &SplineSpec, seg: usize, h: f64) -> SplineSpec {
 /// ends 1–9 % shorter, because coordinate descent stops where no single duration can
 /// shrink although all of them together still can. Not a proven global optimum.
 fn scale_per_segment(start: Spline, vmax: &[f64], amax: &[f64]) -> Result<Spline> {
-    let mut best = start.clone();
-    let mut current = start;
+    // The iterate scaled onto the limits lasts `duration · max_s r_s` (exactly, for a
+    // spline whose boundary derivatives are zero or free); only the best one is built.
+    let mut best = (start.duration(), start.spec().clone(), 1.0);
+    let mut current = start.clone();
     let mut stalled = 0;
     for _ in 0..MAX_ITERATIONS {
         let r = segment_ratios(&current, vmax, amax);
         let (lo, hi) = r
             .iter()
             .fold((f64::INFINITY, 0.0_f64), |(a, b), &x| (a.min(x), b.max(x)));
-        if hi <= 0.0 || (hi - lo) <= SPREAD_TOL * hi {
-            break; // nothing moves, or every segment binds: the fixed point
+        if hi <= 0.0 {
+            break; // nothing moves
         }
-        let spec = rescaled(current.spec(), &r, lo.max(hi * MIN_STEP));
-        current = match Spline::plan(spec) {
-            Ok(sp) => sp,
-            Err(_) => break, // a re-plan the knots cannot carry: keep the best so far
-        };
-        let candidate = scale_uniform(&current, vmax, amax)?;
-        if candidate.duration() < best.duration() * (1.0 - IMPROVEMENT_TOL) {
-            best = candidate;
+        let scaled = current.duration() * hi;
+        if scaled < best.0 * (1.0 - IMPROVEMENT_TOL) {
+            best = (scaled, current.spec().clone(), hi);
             stalled = 0;
         } else {
             stalled += 1;
@@ -199,18 +196,36 @@ fn scale_per_segment(start: Spline, vmax: &[f64], amax: &[f64]) -> Result<Spline
                 break;
             }
         }
+        if (hi - lo) <= SPREAD_TOL * hi {
+            break; // every segment binds: the fixed point
+        }
+        current = match Spline::plan(rescaled(current.spec(), &r, lo.max(hi * MIN_STEP))) {
+            Ok(sp) => sp,
+            Err(_) => break, // a re-plan the knots cannot carry: keep the best so far
+        };
     }
-    Ok(best)
+    let (_, spec, k) = best;
+    let fin = if spec.homogeneous() {
+        Spline::plan(spec.time_scaled(k * (1.0 + 1e-14)))?
+    } else {
+        scale_uniform(&Spline::plan(spec)?, vmax, amax)?
+    };
+    Ok(if fin.duration() < start.duration() {
+        fin
+    } else {
+        start
+    })
 }
 
 /// Iterations of the simultaneous rescaling (it typically settles in 20–40).
 const MAX_ITERATIONS: usize = 200;
 /// The segments' limit ratios agree to this relative spread at the fixed point.
-const SPREAD_TOL: f64 = 1e-9;
-/// A candidate counts as shorter when it gains this fraction of the duration.
-const IMPROVEMENT_TOL: f64 = 1e-12;
+const SPREAD_TOL: f64 = 1e-7;
+/// A candidate counts as shorter when it gains this fraction of the duration (1e-9 of a
+/// ten-second move is 10 ns, far below any drive's cycle).
+const IMPROVEMENT_TOL: f64 = 1e-9;
 /// Stop after this many iterations without a shorter candidate.
-const STALL_LIMIT: usize = 8;
+const STALL_LIMIT: usize = 4;
 /// A segment's duration shrinks by at most this factor per iteration (a segment that
 /// barely moves would otherwise collapse to zero length in one step).
 const MIN_STEP: f64 = 0.05;

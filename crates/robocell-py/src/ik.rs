@@ -370,16 +370,27 @@ fn ik_penalty(
     json(&res)
 }
 
-/// Track sampled poses (JSON: t, q, solutions, jumps, qd, qdd, success).
+/// The arrays of a tracked path: t (N,), q, qd, qdd (N, n), manipulability (N,).
+type TrackArrays<'py> = (
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray1<f64>>,
+);
+
+/// Track sampled poses → (t, q, qd, qdd, manipulability) as arrays, and JSON of
+/// success, jumps and (with `solutions`) every sample's IK solution.
 #[pyfunction]
 #[pyo3(signature = (robot, t, poses, q0=None, *, jump_threshold=0.5, tol_position=1e-9, tol_angle=1e-9,
-    max_iterations=30, max_searches=100, mask=None, weights=None, axis=None, seed=0, posture=None, posture_gain=0.0))]
+    max_iterations=30, max_searches=100, mask=None, weights=None, axis=None, seed=0, posture=None,
+    posture_gain=0.0, solutions=true))]
 #[allow(clippy::too_many_arguments)]
-fn ik_track(
-    py: Python<'_>,
+fn ik_track<'py>(
+    py: Python<'py>,
     robot: &PyRobot,
     t: Vec<f64>,
-    poses: PyReadonlyArray3<'_, f64>,
+    poses: PyReadonlyArray3<'py, f64>,
     q0: Option<Vec<f64>>,
     jump_threshold: f64,
     tol_position: f64,
@@ -392,7 +403,8 @@ fn ik_track(
     seed: u64,
     posture: Option<Vec<f64>>,
     posture_gain: f64,
-) -> PyResult<String> {
+    solutions: bool,
+) -> PyResult<(TrackArrays<'py>, String)> {
     let ps = poses_from(&poses, "poses")?;
     let lm = lm_options(
         tol_position,
@@ -411,7 +423,21 @@ fn ik_track(
     let res = py
         .detach(move || track::track(&r, &t, &ps, q0.as_deref(), &opts))
         .map_err(errors::core)?;
-    json(&res)
+    let n = robot.inner.n();
+    let rest = serde_json::json!({
+        "success": res.success,
+        "jumps": res.jumps,
+        "solutions": if solutions { serde_json::to_value(&res.solutions) } else { Ok(serde_json::Value::Array(vec![])) }
+            .map_err(|e| errors::input(e.to_string()))?,
+    });
+    let arrays = (
+        PyArray1::from_slice(py, &res.t),
+        table(py, &res.q, n)?,
+        table(py, &res.qd, n)?,
+        table(py, &res.qdd, n)?,
+        PyArray1::from_slice(py, &res.manipulability),
+    );
+    Ok((arrays, json(&rest)?))
 }
 
 fn time_law(law: &str) -> PyResult<track::TimeLaw> {

@@ -514,6 +514,8 @@ def _check_devices(lc: LoadedCell) -> None:
                     f"{where} machine of the route (the part {'leaves' if pos else 'enters'} "
                     f"the cell through it); the route is {', '.join(c.route)}",
                 )
+
+
 def _check_places(lc: LoadedCell) -> None:
     """Two pieces of equipment cannot stand at the same place (same frame origin)."""
     seen: dict[tuple[float, float, float], int] = {}

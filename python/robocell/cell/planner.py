@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import copy
 import time
+import weakref
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -127,8 +128,37 @@ class CellPlan:
 
 
 # ---- the robot placed in the cell ----------------------------------------------------
+@dataclass
+class _CellCache:
+    """What every plan of one loaded cell shares: its placed robot, and the straight
+    departure/approach motions already tracked (by their points and limits)."""
+
+    spec: Any
+    units: Any
+    robot: Robot
+    straight: dict[bytes, tuple[Array, Array, Array, Array]] = field(default_factory=dict)
+
+
+#: Per loaded cell (dropped with it): planning a cycle on several branches and scenes
+#: builds the robot once and tracks each straight segment once.
+_CACHES: weakref.WeakKeyDictionary[LoadedCell, _CellCache] = weakref.WeakKeyDictionary()
+
+
+def _cache(lc: LoadedCell) -> _CellCache:
+    c = _CACHES.get(lc)
+    if c is None or c.spec is not lc.cell.the_robot or c.units != lc.cell.units:
+        c = _CellCache(lc.cell.the_robot, lc.cell.units, _placed_robot(lc))
+        _CACHES[lc] = c
+    return c
+
+
 def cell_robot(lc: LoadedCell) -> Robot:
-    """The robot with its base at the cell's ``robot.base`` and the gripper centre as tool."""
+    """The robot with its base at the cell's ``robot.base`` and the gripper centre as tool
+    (built once per loaded cell; a Robot is immutable)."""
+    return _cache(lc).robot
+
+
+def _placed_robot(lc: LoadedCell) -> Robot:
     spec = lc.cell.the_robot
     candidate = lc.base_dir / spec.model
     robot = Robot.load(candidate if candidate.suffix and candidate.exists() else spec.model)
@@ -389,6 +419,42 @@ def _knot_times(qs: Array, vmax: Array, knots: int) -> Array:
 _SPLINES: dict[tuple[str, str, bytes, bytes, bytes], Spline] = {}
 
 
+def scaled_spline(family: str, qs: Array, vmax: Array, amax: Array, mode: str = "uniform") -> Spline:
+    """The ``family`` spline through the joint points ``qs`` scaled to the least time within
+    the limits; recurring moves come from a cache."""
+    key = (family, mode, qs.tobytes(), vmax.tobytes(), amax.tobytes())
+    spline = _SPLINES.get(key)
+    if spline is None:
+        times = _knot_times(qs, vmax, FAMILIES[family])
+        spline = Spline.plan(family, times, qs).scale_to_limits(vmax, amax, mode=mode)
+        if len(_SPLINES) > 4096:
+            _SPLINES.clear()
+        _SPLINES[key] = spline
+    return spline
+
+
+#: Least durations by (family, mode, move shape, limits), for bounds (see spline_duration).
+_DURATIONS: dict[tuple[str, str, bytes, bytes, bytes], float] = {}
+
+
+def spline_duration(family: str, qs: Array, vmax: Array, amax: Array, mode: str = "uniform") -> float:
+    """The duration (s) of :func:`scaled_spline`. It depends only on the move's shape: each
+    joint's displacements from the first point up to a common sign (the time scaling sees
+    |q̇| and |q̈|), so IK branches that mirror joints (a wrist flip: q4 + π, −q5, q6 + π)
+    share it, and a move is scaled once for all of them."""
+    d = qs - qs[0]
+    first = d[np.argmax(np.abs(d) > 1e-12, axis=0), np.arange(d.shape[1])]
+    shape = np.round(d * np.where(first < 0, -1.0, 1.0), 12) + 0.0  # + 0.0: no −0 in the key
+    key = (family, mode, shape.tobytes(), vmax.tobytes(), amax.tobytes())
+    t = _DURATIONS.get(key)
+    if t is None:
+        t = scaled_spline(family, qs, vmax, amax, mode).duration
+        if len(_DURATIONS) > 16384:
+            _DURATIONS.clear()
+        _DURATIONS[key] = t
+    return t
+
+
 def plan_variant(
     robot: Robot,
     family: str,
@@ -402,14 +468,7 @@ def plan_variant(
     """One spline family through the four joint vectors, scaled to the least time within
     the limits (``uniform``: one factor for all segments; ``per_segment``: each segment
     its own, slower to compute, never longer)."""
-    key = (family, mode, qs.tobytes(), vmax.tobytes(), amax.tobytes())
-    spline = _SPLINES.get(key)
-    if spline is None:
-        times = _knot_times(qs, vmax, FAMILIES[family])
-        spline = Spline.plan(family, times, qs).scale_to_limits(vmax, amax, mode=mode)
-        if len(_SPLINES) > 4096:
-            _SPLINES.clear()
-        _SPLINES[key] = spline
+    spline = scaled_spline(family, qs, vmax, amax, mode)
     t = np.linspace(0.0, spline.duration, samples)
     q, qd, qdd = spline.sample(t)
     return _variant(family, spline, robot, t, q, qd, qdd, payload)
@@ -434,7 +493,7 @@ def _line(
         vmax=lc.cell.the_robot.cartesian_speed * ls,
         amax=lc.cell.the_robot.cartesian_acceleration * ls,
     )
-    tr = robot.track(cs.poses, cs.t, q0)
+    tr = robot.track(cs.poses, cs.t, q0, solutions=False)
     if not tr.success:
         raise ConvergenceError(f"the straight segment could not be tracked: {tr.jumps[:1] or 'IK failed'}")
     return tr.t, tr.q, tr.qd, tr.qdd
@@ -451,6 +510,28 @@ def plan_straight(
 ) -> Variant:
     """§15 approach (3): straight cartesian departure A_H→A_Y and approach A_П→A_K tracked by
     IK, a rest-to-rest joint quintic between A_Y and A_П."""
+    t, q, qd, qdd = straight_motion(robot, points, vmax, amax, lc, samples)
+    return _variant("straight departure/approach", None, robot, t, q, qd, qdd, payload)
+
+
+def straight_motion(
+    robot: Robot, points: list[PointSolution], vmax: Array, amax: Array, lc: LoadedCell, samples: int
+) -> tuple[Array, Array, Array, Array]:
+    """t, q, q̇, q̈ of :func:`plan_straight`'s motion (no dynamics); tracked once per cell."""
+    key = b"".join(
+        [*(p.pose.tobytes() for p in points), points[0].q.tobytes(), points[2].q.tobytes()]
+        + [vmax.tobytes(), amax.tobytes(), str(samples).encode()]
+    )
+    cache = _cache(lc).straight
+    hit = cache.get(key)
+    if hit is None:
+        hit = cache[key] = _straight_motion(robot, points, vmax, amax, lc, samples)
+    return hit
+
+
+def _straight_motion(
+    robot: Robot, points: list[PointSolution], vmax: Array, amax: Array, lc: LoadedCell, samples: int
+) -> tuple[Array, Array, Array, Array]:
     t1, q1, qd1, qdd1 = _line(robot, points[0].pose, points[1].pose, points[0].q, lc, samples)
     cruise = _rest_to_rest(q1[-1], points[2].q, vmax, amax)
     tc = np.linspace(0.0, cruise.duration, samples // 2)
@@ -460,7 +541,7 @@ def plan_straight(
     q = np.vstack([q1, q2[1:], q3[1:]])
     qd = np.vstack([qd1, qd2[1:], qd3[1:]])
     qdd = np.vstack([qdd1, qdd2[1:], qdd3[1:]])
-    return _variant("straight departure/approach", None, robot, t, q, qd, qdd, payload)
+    return t, q, qd, qdd
 
 
 def _variant(
@@ -539,6 +620,61 @@ def choose(
     return ordered[0]
 
 
+def move_points(
+    move: Move, sols: dict[tuple[str, str], PointSolution], joint_points: Array | None = None
+) -> tuple[list[PointSolution], str]:
+    """The four characteristic points A_H, A_Y, A_П, A_K of a move (with the cycle's turns
+    when ``joint_points`` (4, n) are given), and what is missing ("" when none is)."""
+    keys = [
+        (move.source, "part", "A_H"),
+        (move.source, "approach", "A_Y"),
+        (move.target, "approach", "A_П"),
+        (move.target, "part", "A_K"),
+    ]
+    points: list[PointSolution] = []
+    for k, (eq, kind, name) in enumerate(keys):
+        s = sols.get((eq, kind))
+        if s is None:
+            return points, f"no IK solution at {name} of {eq}"
+        q = s.q if joint_points is None else joint_points[k]
+        points.append(PointSolution(name, eq, s.pose, q, s.ok, s.error))
+    return points, ""
+
+
+def move_families(lc: LoadedCell) -> list[str]:
+    """The spline families a move is planned with: the file's, and every family with
+    ``motion.variants``."""
+    spec = lc.cell.motion
+    families = list(FAMILIES) if spec.variants else [spec.family]
+    if spec.family not in families:
+        families.insert(0, spec.family)
+    return families
+
+
+def move_duration_bound(
+    lc: LoadedCell, robot: Robot, points: list[PointSolution], vmax: Array, amax: Array
+) -> float:
+    """A lower bound (s) of the duration :func:`plan_move` gives a move through ``points``:
+    the shortest of its variants before any collision, limit-wandering or drive-force
+    check — each family scaled per segment (never longer than uniformly, and what the
+    refinement of the chosen family gives), and the straight departure/approach when the
+    file asks for it. Those checks can only make the chosen variant slower."""
+    qs = np.array([p.q for p in points])
+    best = float("inf")
+    for fam in move_families(lc):
+        try:
+            best = min(best, spline_duration(fam, qs, vmax, amax, "per_segment"))
+        except RobocellError:
+            continue
+    spec = lc.cell.motion
+    if spec.variants or spec.departure == "straight":
+        try:
+            best = min(best, float(straight_motion(robot, points, vmax, amax, lc, spec.samples)[0][-1]))
+        except RobocellError:
+            pass
+    return best
+
+
 def plan_move(
     lc: LoadedCell,
     robot: Robot,
@@ -552,28 +688,16 @@ def plan_move(
     """Plan one move through its four characteristic points; ``joint_points`` (4, n) are
     their joint values with the cycle's turns (robocell.cell.turns), default the IK's."""
     vmax, amax, tau_max = limits
-    keys = [
-        (move.source, "part", "A_H"),
-        (move.source, "approach", "A_Y"),
-        (move.target, "approach", "A_П"),
-        (move.target, "part", "A_K"),
-    ]
-    points = []
-    for k, (eq, kind, name) in enumerate(keys):
-        s = sols.get((eq, kind))
-        if s is None:
-            return PlannedMove(index, move, points, violations=[f"no IK solution at {name} of {eq}"])
-        q = s.q if joint_points is None else joint_points[k]
-        points.append(PointSolution(name, eq, s.pose, q, s.ok, s.error))
+    points, missing = move_points(move, sols, joint_points)
+    if missing:
+        return PlannedMove(index, move, points, violations=[missing])
     pm = PlannedMove(index, move, points)
     if not all(p.ok for p in points):
         pm.violations.append("a characteristic point is unreachable; the move is not planned")
         return pm
     qs = np.array([p.q for p in points])
     spec = lc.cell.motion
-    families = list(FAMILIES) if spec.variants else [spec.family]
-    if spec.family not in families:
-        families.insert(0, spec.family)
+    families = move_families(lc)
     payload = _payload(lc, move)
     check = _collision_check(lc, robot, move, points, boxes or BoxSet([]))
     for fam in families:
@@ -668,6 +792,85 @@ def limit_violations(v: Variant, robot: Robot, vmax: Array, amax: Array, tau_max
 
 
 # ---- the whole cycle ------------------------------------------------------------------
+@dataclass
+class _Setup:
+    """What every move of a cycle planned on one branch shares: the robot, its drive
+    limits, the characteristic points solved on the branch and the joint turns."""
+
+    robot: Robot
+    vmax: Array
+    amax: Array
+    tau_max: Array
+    warnings: list[str]
+    info: list[str]
+    stations: dict[str, StationPoints]
+    sols: dict[tuple[str, str], PointSolution]
+    failures: list[Failure]
+    notes: list[str]
+    branches: list[BranchVariant]
+    turn_plan: TurnPlan | None
+    joint_points: list[Array] | None
+
+
+def _setup(
+    lc: LoadedCell,
+    cycle: ServiceCycle,
+    branch: int | None,
+    turns: str,
+    branches: list[BranchVariant] | None,
+) -> _Setup:
+    robot = cell_robot(lc)
+    vmax, amax, tau_max, warnings, info = drive_limits(lc, robot)
+    failures: list[Failure] = []
+    notes: list[str] = []
+    q0 = posture(lc, robot)
+    preferred = preferred_branch(robot, q0)
+    rule = lc.cell.the_robot.branch
+    solved = None
+    if branches is None:
+        solved = stations, sols = solve_stations(
+            lc, robot, cycle, q0, failures, notes, preferred, (vmax, amax)
+        )
+        branches = compare_branches(robot, cycle, stations, q0, vmax, amax, preferred, lc.cell.criterion)
+    else:
+        branches = copy.deepcopy(branches)
+    best = best_branch(branches, lc.cell.criterion)
+    chosen = branch if branch is not None else (best.branch if rule == "best" and best else preferred)
+    if solved is None or chosen != preferred:
+        failures, notes = [], []
+        stations, sols = solve_stations(lc, robot, cycle, q0, failures, notes, chosen, (vmax, amax))
+    for b in branches:
+        b.chosen = b.branch == chosen
+    if rule == "posture" and best is not None and best.branch != chosen:
+        used = next((b for b in branches if b.chosen and b.reachable), None)
+        if used is not None:
+            key = best_key(lc.cell.criterion)
+            notes.append(
+                f"IK branches: {best.label} is better by {key} ({best.metrics[key]:.2f} vs "
+                f"{used.metrics[key]:.2f} for the posture's {used.label}); set robot.branch: best to use it"
+            )
+    lim = JointLimits(robot.qlim, ~np.asarray(robot.prismatic, dtype=bool), vmax, amax)
+    turn_plan, joint_points = (
+        plan_turns(cycle, sols, lim, lc.cell.criterion) if turns == "cycle" else (None, None)
+    )
+    notes += turn_plan.notes if turn_plan is not None else []
+    return _Setup(
+        robot,
+        vmax,
+        amax,
+        tau_max,
+        warnings,
+        info,
+        stations,
+        sols,
+        failures,
+        notes,
+        branches,
+        turn_plan,
+        joint_points,
+    )
+
+
 def plan_cycle(
     lc: LoadedCell,
     cycle: ServiceCycle,
@@ -685,48 +888,17 @@ def plan_cycle(
     depend on the branch planned)."""
     phases: dict[str, float] = {}
     t0 = time.perf_counter()
-    robot = cell_robot(lc)
-    vmax, amax, tau_max, warnings, info = drive_limits(lc, robot)
-    failures: list[Failure] = []
-    notes: list[str] = []
-    q0 = posture(lc, robot)
-    preferred = preferred_branch(robot, q0)
-    stations, sols = solve_stations(lc, robot, cycle, q0, failures, notes, preferred, (vmax, amax))
-    if branches is None:
-        branches = compare_branches(robot, cycle, stations, q0, vmax, amax, preferred, lc.cell.criterion)
-    else:
-        branches = copy.deepcopy(branches)
-    best = best_branch(branches, lc.cell.criterion)
-    rule = lc.cell.the_robot.branch
-    chosen = branch if branch is not None else (best.branch if rule == "best" and best else preferred)
-    if chosen != preferred:
-        failures, notes = [], []
-        stations, sols = solve_stations(lc, robot, cycle, q0, failures, notes, chosen, (vmax, amax))
-    for b in branches:
-        b.chosen = b.branch == chosen
-    if rule == "posture" and best is not None and best.branch != chosen:
-        used = next((b for b in branches if b.chosen and b.reachable), None)
-        if used is not None:
-            key = best_key(lc.cell.criterion)
-            notes.append(
-                f"IK branches: {best.label} is better by {key} ({best.metrics[key]:.2f} vs "
-                f"{used.metrics[key]:.2f} for the posture's {used.label}); set robot.branch: best to use it"
-            )
+    su = _setup(lc, cycle, branch, turns, branches)
     phases["ik"] = (time.perf_counter() - t0) * 1e3
     boxes = cell_boxes(lc)
-    inside = points_inside(boxes, [(eq, k, sol.pose[:3, 3]) for (eq, k), sol in sols.items()])
-    failures += [Failure("point inside an obstacle", eq, msg) for eq, msg in inside]
-    lim = JointLimits(robot.qlim, ~np.asarray(robot.prismatic, dtype=bool), vmax, amax)
-    turn_plan, joint_points = (
-        plan_turns(cycle, sols, lim, lc.cell.criterion) if turns == "cycle" else (None, None)
-    )
-    notes += turn_plan.notes if turn_plan is not None else []
+    inside = points_inside(boxes, [(eq, k, sol.pose[:3, 3]) for (eq, k), sol in su.sols.items()])
+    failures = su.failures + [Failure("point inside an obstacle", eq, msg) for eq, msg in inside]
     t1 = time.perf_counter()
     steps = [(i, s) for i, s in enumerate(cycle.steps) if isinstance(s, Move)]
+    limits = (su.vmax, su.amax, su.tau_max)
+    jp = su.joint_points
     moves = [
-        plan_move(
-            lc, robot, i, s, sols, (vmax, amax, tau_max), boxes, joint_points[k] if joint_points else None
-        )
+        plan_move(lc, su.robot, i, s, su.sols, limits, boxes, jp[k] if jp else None)
         for k, (i, s) in enumerate(steps)
     ]
     phases["motion_and_dynamics"] = (time.perf_counter() - t1) * 1e3
@@ -735,21 +907,41 @@ def plan_cycle(
         for v in pm.violations:
             failures.append(Failure("move", f"move {pm.index} {pm.move.label}", v))
     return CellPlan(
-        robot,
+        su.robot,
         cycle,
         moves,
-        stations,
+        su.stations,
         failures,
-        warnings,
-        vmax,
-        amax,
-        tau_max,
+        su.warnings,
+        su.vmax,
+        su.amax,
+        su.tau_max,
         phases,
-        notes,
-        branches,
-        turn_plan,
-        info,
+        su.notes,
+        su.branches,
+        su.turn_plan,
+        su.info,
     )
+
+
+def move_bounds(
+    lc: LoadedCell, cycle: ServiceCycle, branch: int, branches: list[BranchVariant]
+) -> dict[int, float] | None:
+    """A lower bound (s) of every move's planned duration on ``branch``, by step index
+    (:func:`move_duration_bound`); None when a point is unreachable on it (the plan then
+    fails, which no bound can rank)."""
+    su = _setup(lc, cycle, branch, "cycle", branches)
+    if su.failures:
+        return None
+    out = {}
+    jp = su.joint_points
+    steps = [(i, s) for i, s in enumerate(cycle.steps) if isinstance(s, Move)]
+    for k, (i, s) in enumerate(steps):
+        points, missing = move_points(s, su.sols, jp[k] if jp else None)
+        if missing or not all(p.ok for p in points):
+            return None
+        out[i] = move_duration_bound(lc, su.robot, points, su.vmax, su.amax)
+    return out
 
 
 def plan_turns(
@@ -778,9 +970,17 @@ def plan_turns(
 def step_durations(lc: LoadedCell, plan: CellPlan) -> dict[int, float]:
     """Duration of every step of the cycle: planned moves, and gripper close/open times
     for the operations (take/unload close the gripper, put/load open it)."""
-    grippers = {g.id: g for g in lc.cell.grippers}
     out: dict[int, float] = {pm.index: pm.duration for pm in plan.moves}
-    for i, s in enumerate(plan.cycle.steps):
+    out.update(operation_durations(lc, plan.cycle))
+    return out
+
+
+def operation_durations(lc: LoadedCell, cycle: ServiceCycle) -> dict[int, float]:
+    """Duration (s) of every gripper operation of the cycle by step index: the gripper's
+    close time for take/unload, its open time for put/load, the tool changer's change time."""
+    grippers = {g.id: g for g in lc.cell.grippers}
+    out: dict[int, float] = {}
+    for i, s in enumerate(cycle.steps):
         if isinstance(s, Operation):
             g = grippers[s.gripper]
             if s.action == "change":

@@ -19,14 +19,14 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from robocell.cell import logic, timing
-from robocell.cell.branches import best_key
+from robocell.cell.branch_choice import plan_best_branch
 from robocell.cell.classification import Classification, classify
 from robocell.cell.collision import Box, cell_boxes
 from robocell.cell.description import LoadedCell, load_cell
 from robocell.cell.geometry import frame_pose, length_scale
-from robocell.cell.planner import CellPlan, PlannedMove, plan_cycle, posture, robot_reach, step_durations
+from robocell.cell.planner import CellPlan, PlannedMove, posture, robot_reach
 from robocell.cell.rejection import rejection_reason
-from robocell.cell.scenes import SCENES, ServiceCycle, service_cycle, with_durations
+from robocell.cell.scenes import SCENES, ServiceCycle, service_cycle
 from robocell.errors import RobocellError
 from robocell.view.chain import view_robot
 
@@ -129,64 +129,11 @@ def _base_cycle(lc: LoadedCell, scene: str) -> ServiceCycle:
 
 #: Bound (s) of the service-order search that ``cell run`` adds to every report.
 REPORT_SEARCH_SECONDS = 2.0
-#: Branches whose cycle estimate is within this fraction of the best one are planned in full.
-BRANCH_MARGIN = 0.10
 
 
 def _plan_scene(lc: LoadedCell, scene: str, full: bool = True) -> tuple[CellPlan, ServiceCycle]:
     cycle = _base_cycle(lc, scene)
     return plan_best_branch(lc, cycle, full)
-
-
-def plan_best_branch(
-    lc: LoadedCell, cycle: ServiceCycle, full: bool = True, first: CellPlan | None = None
-) -> tuple[CellPlan, ServiceCycle]:
-    """The cycle planned on its IK branch. With ``robot.branch: best`` the estimate only
-    ranks the branches: every branch within :data:`BRANCH_MARGIN` of the best estimate
-    is planned in full and timed, and the shortest planned cycle (without failures) is
-    kept, so "best" is true of the plan. Each planned branch's cycle time is recorded in
-    its ``planned_cycle_time`` metric. ``full=False`` keeps the best estimate (a scene
-    planned only for the comparison); ``first`` is that plan when already made."""
-    plan = first if first is not None else plan_cycle(lc, cycle)
-    timed = with_durations(cycle, step_durations(lc, plan))
-    if lc.cell.the_robot.branch != "best" or not full:
-        return plan, timed
-    key = best_key(lc.cell.criterion)
-    ok = [b for b in plan.branches if b.reachable]
-    if len(ok) < 2:
-        return plan, timed
-    bound = (1 + BRANCH_MARGIN) * min(b.metrics[key] for b in ok)
-    near = [b.branch for b in ok if b.metrics[key] <= bound]
-    if len(near) < 2:
-        return plan, timed
-    planned = []
-    for b in near:
-        chosen_now = any(x.chosen and x.branch == b for x in plan.branches)
-        p = plan if chosen_now else plan_cycle(lc, cycle, b, branches=plan.branches)
-        c = with_durations(cycle, step_durations(lc, p))
-        planned.append((_planned_rank(lc, p, c), b, p, c))
-    planned.sort(key=lambda x: x[0])
-    _, chosen, best_plan, best_cycle = planned[0]
-    times = {b: rank[1] for rank, b, _, _ in planned}
-    for bv in best_plan.branches:
-        bv.chosen = bv.branch == chosen
-        if bv.branch in times and np.isfinite(times[bv.branch]):
-            bv.metrics["planned_cycle_time"] = times[bv.branch]
-    words = ", ".join(f"{b}: {t:.2f} s" for b, t in sorted(times.items()) if np.isfinite(t))
-    best_plan.info.append(
-        f"IK branches: {len(near)} branches within {BRANCH_MARGIN:.0%} of the best estimate planned in "
-        f"full (cycle time by branch: {words}); branch {chosen} is kept"
-    )
-    return best_plan, best_cycle
-
-
-def _planned_rank(lc: LoadedCell, plan: CellPlan, cycle: ServiceCycle) -> tuple[bool, float]:
-    """(has failures, planned cycle time) of a planned cycle; inf when it cannot be timed."""
-    try:
-        t = timing.time_cycle(lc.cell, cycle).cycle_time
-    except (RobocellError, ValueError):
-        t = float("inf")
-    return bool(plan.failures), float(t)
 
 
 def plan_cell(

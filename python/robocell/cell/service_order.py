@@ -346,7 +346,7 @@ def optimize_order(
     one that verifies is kept. When the best cycle is one of the textbook scenes already
     planned in ``known`` (scene → plan, timed cycle), that scene is the answer
     (``textbook_scene``) and nothing is planned twice."""
-    from robocell.cell.run import plan_best_branch
+    from robocell.cell.branch_choice import plan_best_branch
 
     say = progress or (lambda _m: None)
     if lc.cell.tool_changer is not None:

@@ -302,6 +302,27 @@ def time_cycle(
     )
 
 
+def cycle_time(
+    cell: Cell, cycle: ServiceCycle, initial: Initial = "full", max_firings: int = 200_000
+) -> tuple[float, bool]:
+    """Only the cycle time (s) of a service cycle whose steps carry their durations, and
+    whether it is monotone in them: the max-plus eigenvalue when the cell net is an event
+    graph (True: longer steps never shorten the cycle, so lower bounds of the durations
+    give a lower bound of the cycle time), else the simulated period (False: with choices
+    in the net a longer step can change the order of firings); inf when the cycle has no
+    periodic regime. What :func:`time_cycle` reports, without the Gantt, utilisation and
+    cross-checks — for ranking candidates."""
+    cn = cell_net(cell, cycle, detail="timed", initial=initial)
+    eg = cn.event_graph()
+    if eg.is_marked_graph:
+        return float(eg.cycle_time(max_firings).cycle_time), True
+    run = cn.net.simulate_timed(None, max_firings, True)
+    if run.deadlocked or run.periodic is None:
+        return float("inf"), False
+    step0 = cn.transitions_of_step(0)[0]
+    return float(run.periodic.period / max(1, run.periodic.firings.get(step0, 1))), False
+
+
 @dataclass(frozen=True)
 class PeriodicWindow:
     """The periodic regime of a timed cell net: cycle time (s) by ``method`` (max-plus

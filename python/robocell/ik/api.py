@@ -325,35 +325,36 @@ class IKMethods:
         tol_position: float = 1e-9,
         tol_angle: float = 1e-9,
         max_searches: int = 100,
+        solutions: bool = True,
     ) -> Track:
         """Solve sampled poses (N, 4, 4) at times ``t`` (N,; default 0, 1, …) point by
         point, each started from the previous answer (``q0`` for the first), into the
         §8.3 table q_i^k with central-difference q̇, q̈. Branch flips (a joint step above
         ``jump_threshold`` rad/m), limit hits and failed samples are listed in ``jumps``
-        with their sample index."""
+        with their sample index. ``solutions=False`` leaves ``Track.solutions`` empty
+        (each sample's solver report; the joint table is the same)."""
         tg, _ = _targets(poses)
         tt = np.arange(tg.shape[0], dtype=float) if t is None else _f64(t)
-        d = json.loads(
-            _native.ik_track(
-                self._native,
-                [float(v) for v in tt],
-                tg,
-                None if q0 is None else [float(v) for v in _f64(q0)],
-                jump_threshold=jump_threshold,
-                seed=seed,
-                tol_position=tol_position,
-                tol_angle=tol_angle,
-                max_searches=max_searches,
-                **_mask_args(mask),
-            )
+        (t_, q, qd, qdd, manip), rest = _native.ik_track(
+            self._native,
+            [float(v) for v in tt],
+            tg,
+            None if q0 is None else [float(v) for v in _f64(q0)],
+            jump_threshold=jump_threshold,
+            seed=seed,
+            tol_position=tol_position,
+            tol_angle=tol_angle,
+            max_searches=max_searches,
+            solutions=solutions,
+            **_mask_args(mask),
         )
-        n = self._native.n
+        d = json.loads(rest)
         return Track(
-            t=np.asarray(d["t"], dtype=float),
-            q=np.asarray(d["q"], dtype=float).reshape(-1, n),
-            qd=np.asarray(d["qd"], dtype=float).reshape(-1, n),
-            qdd=np.asarray(d["qdd"], dtype=float).reshape(-1, n),
-            manipulability=np.asarray(d["manipulability"], dtype=float),
+            t=t_,
+            q=q,
+            qd=qd,
+            qdd=qdd,
+            manipulability=manip,
             success=bool(d["success"]),
             solutions=[solution_from_dict(s) for s in d["solutions"]],
             jumps=[
