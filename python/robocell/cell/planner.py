@@ -700,14 +700,10 @@ def plan_move(
     families = move_families(lc)
     payload = _payload(lc, move)
     check = _collision_check(lc, robot, move, points, boxes or BoxSet([]))
-    for fam in families:
-        try:
-            v = plan_variant(robot, fam, qs, vmax, amax, payload, spec.samples)
-        except RobocellError as err:
-            pm.violations.append(f"family {fam}: {err}")
-            continue
-        v.metrics["peak_force_ratio"] = _force_ratio(v, tau_max)
-        pm.variants.append(v)
+    checked = check if boxes is not None and len(boxes) else None
+    # every family scaled per segment (never longer than uniformly); the uniform scalings
+    # join the comparison only when no per-segment one is inside the limits and clear
+    pm.variants += _family_variants(pm, robot, families, qs, limits, payload, spec.samples, "per_segment")
     if spec.variants or spec.departure == "straight":
         try:
             v = plan_straight(robot, points, vmax, amax, payload, lc, spec.samples)
@@ -715,33 +711,42 @@ def plan_move(
             pm.variants.append(v)
         except RobocellError as err:
             pm.violations.append(f"straight departure/approach: {err}")
-    if pm.variants:
-        best = choose(
-            pm.variants,
-            lc.cell.criterion,
-            robot,
-            vmax,
-            amax,
-            check if boxes is not None and len(boxes) else None,
-        )
-        if best.spline is None:
-            pm.chosen = best
-            pm.violations += limit_violations(best, robot, vmax, amax, tau_max)
-            return pm
-        refined = plan_variant(robot, best.label, qs, vmax, amax, payload, spec.samples, mode="per_segment")
-        refined.metrics["peak_force_ratio"] = _force_ratio(refined, tau_max)
-        if boxes is not None and len(boxes):
-            check(refined)
-
-        def rank(v: Variant) -> tuple[bool, bool]:
-            return (not within_limits(v, robot, vmax, amax), v.collision is not None)
-
-        keep = refined if rank(refined) <= rank(best) else best
-        keep.label = f"{best.label} ({'per-segment' if keep is refined else 'uniform'} time scaling)"
-        pm.variants[pm.variants.index(best)] = keep  # the comparison shows what is used
-        pm.chosen = keep
-        pm.violations += limit_violations(pm.chosen, robot, vmax, amax, tau_max)
+    if not pm.variants:
+        return pm
+    best = choose(pm.variants, lc.cell.criterion, robot, vmax, amax, checked)
+    if best.collision is not None or not within_limits(best, robot, vmax, amax):
+        pm.variants += _family_variants(pm, robot, families, qs, limits, payload, spec.samples, "uniform")
+        best = choose(pm.variants, lc.cell.criterion, robot, vmax, amax, checked)
+    pm.chosen = best
+    pm.violations += limit_violations(best, robot, vmax, amax, tau_max)
     return pm
+
+
+def _family_variants(
+    pm: PlannedMove,
+    robot: Robot,
+    families: list[str],
+    qs: Array,
+    limits: tuple[Array, Array, Array],
+    payload: Payload,
+    samples: int,
+    mode: str,
+) -> list[Variant]:
+    """One variant per spline family with the given time scaling, labelled with it; a
+    family that cannot be planned through the points is a violation of the move."""
+    vmax, amax, tau_max = limits
+    out = []
+    for fam in families:
+        try:
+            v = plan_variant(robot, fam, qs, vmax, amax, payload, samples, mode=mode)
+        except RobocellError as err:
+            if mode == "per_segment":
+                pm.violations.append(f"family {fam}: {err}")
+            continue
+        v.label = f"{fam} ({mode.replace('_', '-')} time scaling)"
+        v.metrics["peak_force_ratio"] = _force_ratio(v, tau_max)
+        out.append(v)
+    return out
 
 
 def _collision_check(
