@@ -61,7 +61,7 @@ def test_only_the_gripper_on_the_arm_is_payload(change):
             if held is None
             else (lc.cell.part.blank_mass if held == "blank" else lc.cell.part.finished_mass)
         )
-        assert _payload(lc, s)["mass"] == pytest.approx(masses[g] + part)
+        assert _payload(lc, s).mass == pytest.approx(masses[g] + part)
 
 
 def test_the_tool_changer_is_a_p_invariant_on_every_reachable_marking(change):
