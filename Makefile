@@ -46,8 +46,10 @@ test: develop test-rust test-python lint
 test-rust:
 	$(CARGO) test --workspace --exclude robocell-py --profile $(PROFILE)
 
+# One pytest worker per core (pytest-xdist): the suite is mostly independent cells,
+# nets and subprocesses.
 test-python: develop
-	$(PY) -m pytest
+	$(PY) -m pytest -n auto
 
 check: setup
 	$(CARGO) fmt --all -- --check

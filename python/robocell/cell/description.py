@@ -344,6 +344,10 @@ class LoadedCell:
         #: must still avoid (a station of a several-robot cell: the other robots' equipment),
         #: as robocell.cell.collision.Box.
         self.foreign_boxes: list[Any] = []
+        #: Plan the alternatives the report compares: every IK branch around the cycle even
+        #: when ``robot.branch: posture`` fixes it, and every applicable service scene.
+        #: False plans only what the result needs (the layout search's first pass).
+        self.compare = True
 
     def error(self, path: str, message: str) -> ModelError:
         """A ModelError located at a field path (nearest enclosing path with a position)."""

@@ -832,6 +832,8 @@ def _setup(
     preferred = preferred_branch(robot, q0)
     rule = lc.cell.the_robot.branch
     solved = None
+    if branches is None and rule == "posture" and not lc.compare:
+        branches = []  # the branch is fixed and nobody reads the comparison
     if branches is None:
         solved = stations, sols = solve_stations(
             lc, robot, cycle, q0, failures, notes, preferred, (vmax, amax)

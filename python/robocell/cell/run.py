@@ -181,7 +181,8 @@ def plan_one_robot(
         raise lc.error("scene", f"unknown scene `{wanted}`; use one of {', '.join(SCENES)}, auto or optimal")
     planned: dict[str, tuple[CellPlan, ServiceCycle]] = {}
     t1 = time.perf_counter()
-    for s in applicable_scenes(lc) + (["custom"] if wanted == "custom" else []):
+    scenes = applicable_scenes(lc) if lc.compare or wanted not in SCENES else [wanted]
+    for s in scenes + (["custom"] if wanted == "custom" else []):
         progress(f"planning the {s} scene: IK at the characteristic points, joint splines, drive forces")
         # the scene the cell runs (any of them for auto) is planned on every near branch;
         # the others, shown for comparison, on the best-estimate branch
@@ -189,7 +190,7 @@ def plan_one_robot(
     phases["plan"] = (time.perf_counter() - t1) * 1e3
     t2 = time.perf_counter()
     progress("verifying and timing every scene (Petri net reachability, max-plus cycle time)")
-    results = timing.compare_scenes(lc.cell, lambda c: _durations_for(lc, planned, c))
+    results = timing.compare_scenes(lc.cell, lambda c: _durations_for(lc, planned, c), only=scenes)
     if wanted == "custom":
         results.append(_custom_result(lc, planned["custom"][1]))
     phases["verify_and_time"] = (time.perf_counter() - t2) * 1e3

@@ -26,6 +26,7 @@ from dataclasses import dataclass, field, replace
 from typing import Literal
 
 from robocell.cell.description import Cell
+from robocell.errors import InputError
 
 Action = Literal["take", "put", "load", "unload", "change"]
 SCENES = ("one_gripper", "one_gripper_storage", "two_grippers")
@@ -151,6 +152,8 @@ def with_tool_changes(c: Cell, ops: list[Operation]) -> list[Operation]:
 
 
 def _two_grippers(c: Cell) -> ServiceCycle:
+    if len(c.grippers) < 2:
+        raise InputError(f"the two_grippers scene needs two grippers; the cell has {len(c.grippers)}")
     g = [c.grippers[0].id, c.grippers[1].id]
     hold = {g[0]: None, g[1]: None}
     ops: list[Operation] = []

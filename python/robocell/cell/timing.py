@@ -28,7 +28,7 @@ from the start of the shown window.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -541,14 +541,19 @@ class SceneResult:
 
 
 def compare_scenes(
-    cell: Cell, durations_for_scene: Callable[[ServiceCycle], ServiceCycle], *, initial: Initial = "full"
+    cell: Cell,
+    durations_for_scene: Callable[[ServiceCycle], ServiceCycle],
+    *,
+    initial: Initial = "full",
+    only: Collection[str] | None = None,
 ) -> list[SceneResult]:
     """Plan, verify and time each service scene of §13.2 on the same cell:
     ``one_gripper``; ``one_gripper_storage`` (needs ``storage``); ``two_grippers`` (needs
     two grippers). ``durations_for_scene`` turns the scene's cycle into one with step
-    durations (s), e.g. the motion planner's ``lambda c: with_durations(c, …)``."""
+    durations (s), e.g. the motion planner's ``lambda c: with_durations(c, …)``;
+    ``only``: the scenes to compare (default all)."""
     out = []
-    for scene in SCENES:
+    for scene in SCENES if only is None else [s for s in SCENES if s in only]:
         reason = None
         if scene == "one_gripper_storage" and not cell.storage:
             reason = "the cell has no intermediate storage position (`storage` is empty)"

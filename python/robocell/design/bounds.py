@@ -11,6 +11,10 @@ Each one is a necessary condition, so a candidate it rejects could not have work
 * **footprints** — the equipment bodies (``equipment[].obstacles``) of two machines must
   not overlap (seen from above, and in height), and the robot base must not stand inside
   one (separating-axis test of convex polygons).
+* **regions** — a ``polygon`` of the ``design:`` block: the robot base (or the
+  equipment's frame origin) must stand inside it (the search draws inside its bounding
+  box; the distance outside ranks the misses). A ``two_grippers`` scene needs a gripper
+  set of two.
 * **the operator's side** (§14.7) — ``design.equipment[].operator_side`` keeps that side
   of the equipment free: the robot base must not stand in the half plane beyond it.
 * **travel-time lower bound** — a move passes through its four characteristic points
@@ -130,8 +134,32 @@ def _inside(poly: np.ndarray, p: np.ndarray) -> bool:
     return all(x > 0 for x in s) or all(x < 0 for x in s)
 
 
-def screen(lc: LoadedCell, arm: ArmBounds, operator_sides: Mapping[str, str], scene: str) -> Screening:
-    """Run the cheap tests on a candidate cell (module docstring)."""
+def outside_distance(poly: np.ndarray, p: np.ndarray) -> float:
+    """0 when the point ``p`` (2,) lies in the simple polygon ``poly`` (k, 2) (on its edge
+    counts as inside), else its distance to the polygon's boundary (same units)."""
+    a, b = poly, np.roll(poly, -1, axis=0)
+    ab = b - a
+    t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.einsum("ij,ij->i", ab, ab), 0.0, 1.0)
+    dist = float(np.linalg.norm(a + t[:, None] * ab - p, axis=1).min())
+    if dist <= 1e-12:
+        return 0.0
+    # even-odd rule: a ray to +x crosses the boundary an odd number of times from inside
+    up = (a[:, 1] > p[1]) != (b[:, 1] > p[1])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = a[:, 0] + (p[1] - a[:, 1]) * ab[:, 0] / ab[:, 1]
+    return 0.0 if int(np.count_nonzero(up & (x > p[0]))) % 2 == 1 else dist
+
+
+def screen(
+    lc: LoadedCell,
+    arm: ArmBounds,
+    operator_sides: Mapping[str, str],
+    scene: str,
+    regions: Mapping[str, list[tuple[float, float]]] | None = None,
+) -> Screening:
+    """Run the cheap tests on a candidate cell (module docstring); ``regions``: the
+    polygons (file length units) the robot base (``"base"``) or an equipment's frame
+    origin (its id) must stand in."""
     from robocell.cell.collision import equipment_boxes
 
     c = lc.cell
@@ -140,6 +168,16 @@ def screen(lc: LoadedCell, arm: ArmBounds, operator_sides: Mapping[str, str], sc
     o = base[:3, 3]
     reasons: list[str] = []
     violation = 0.0
+    for who, poly in (regions or {}).items():
+        at = o if who == "base" else frame_pose(lc.equipment(who).frame, c.units)[:3, 3]
+        d = outside_distance(np.asarray(poly, dtype=float) * ls, at[:2])
+        if d > 0:
+            what = "the robot base" if who == "base" else who
+            reasons.append(f"{what} stands {d / ls:.0f} {c.units.length} outside its region (design polygon)")
+            violation += d
+    if scene == "two_grippers" and len(c.grippers) < 2:
+        reasons.append("the two_grippers scene needs two grippers; this gripper set has one")
+        return Screening(False, reasons, violation + 0.1)
     g = c.grippers[0]
     pts = {}
     for e in c.equipment:

@@ -72,6 +72,8 @@ def check_design(lc: LoadedCell, d: Design) -> None:
                 raise lc.error(
                     f"design.scenes[{k}]", "the one_gripper_storage scene needs `storage` positions"
                 )
+    if d.grippers is not None:
+        _check_gripper_sets(lc, d)
     if d.search.method == "cma" and not variables(d):
         raise lc.error(
             "design", "nothing varies: give `base`, `equipment`, `robots` or `scenes` ranges/choices"
@@ -83,6 +85,31 @@ def _frame(f: Frame, xyz: tuple[float, float, float], rotation: float | None) ->
     if rotation is not None:
         upd["rotation"] = rotation
     return f.model_copy(update=upd)
+
+
+def _check_gripper_sets(lc: LoadedCell, d: Design) -> None:
+    """Gripper sets name the file's grippers, each once; the scenes can use every set."""
+    c = lc.cell
+    assert d.grippers is not None
+    known = [g.id for g in c.grippers]
+    if c.tool_changer is not None:
+        raise lc.error(
+            "design.grippers", "the grippers are changed at a tool stand; a gripper set cannot vary"
+        )
+    if c.order is not None:
+        raise lc.error("design.grippers", "the cell has its own `order`, which names its grippers")
+    scenes = set(d.scenes) if d.scenes is not None else {c.scene}
+    for k, ids in enumerate(d.grippers):
+        p = f"design.grippers[{k}]"
+        for g in ids:
+            if g not in known:
+                raise lc.error(p, f"unknown gripper `{g}`; known: {', '.join(known)}")
+        if len(set(ids)) != len(ids):
+            raise lc.error(p, "a gripper is named twice in one set")
+        if len(ids) == 1 and scenes <= {"two_grippers"}:
+            raise lc.error(
+                p, "the two_grippers scene needs two grippers; add `scenes` to choose among, or drop this set"
+            )
 
 
 def candidate_cell(cell: Cell, design: Design, values: dict[str, Any], fast: bool = False) -> Cell:
@@ -130,6 +157,9 @@ def candidate_cell(cell: Cell, design: Design, values: dict[str, Any], fast: boo
     }
     if "scene" in values:
         upd.update(scene=values["scene"], order=None)
+    if "grippers" in values:  # a gripper set: the file's grippers it names, in the file's order
+        ids = str(values["grippers"]).split("+")
+        upd["grippers"] = [g for g in cell.grippers if g.id in ids]
     if fast:
         upd["motion"] = cell.motion.model_copy(update={"variants": False})
     return cell.model_copy(update=upd)

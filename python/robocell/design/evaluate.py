@@ -20,7 +20,7 @@ from robocell.cell.description import Cell, LoadedCell
 from robocell.design.bounds import ArmBounds, arm_bounds, screen
 from robocell.design.candidate import candidate_cell, candidate_loaded
 from robocell.design.objective import Evaluation, footprint_area, plan_metrics
-from robocell.design.space import candidate_key
+from robocell.design.space import Design, candidate_key
 from robocell.errors import RobocellError
 
 
@@ -56,6 +56,14 @@ def context_cell(ctx: Context) -> LoadedCell:
     return _LOADED[d]
 
 
+def design_regions(design: Design) -> dict[str, list[tuple[float, float]]]:
+    """The polygon regions of a ``design:`` block: ``"base"`` and equipment ids."""
+    out = {e.id: e.polygon for e in design.equipment if e.polygon is not None}
+    if design.base is not None and design.base.polygon is not None:
+        out["base"] = design.base.polygon
+    return out
+
+
 def evaluate(ctx: Context, values: dict[str, Any], stage: str, best: float | None) -> dict[str, Any]:
     """Evaluate one candidate (``values`` in file units) at ``stage`` (``fast``: the first
     pass, ``full``: as the file says); ``best``: the best cycle time found before this
@@ -70,11 +78,12 @@ def evaluate(ctx: Context, values: dict[str, Any], stage: str, best: float | Non
     try:
         cell = candidate_cell(lc0.cell, design, values, fast=fast)
         lc = candidate_loaded(lc0, cell)
+        lc.compare = not fast  # the first pass only ranks: no report reads the comparisons
         arm_key = (ctx.digest, cell.the_robot.model)
         if arm_key not in _ARMS:
             _ARMS[arm_key] = arm_bounds(lc)
         sides = {e.id: e.operator_side for e in design.equipment if e.operator_side is not None}
-        scr = screen(lc, _ARMS[arm_key], sides, cell.scene)
+        scr = screen(lc, _ARMS[arm_key], sides, cell.scene, design_regions(design))
     except (RobocellError, ValueError) as err:
         return Evaluation(
             key, values, "failed", reasons=[str(err)], stage=stage, seconds=time.perf_counter() - t0

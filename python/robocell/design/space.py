@@ -37,6 +37,43 @@ def _ordered(r: tuple[float, float]) -> tuple[float, float]:
 Range = Annotated[tuple[float, float], AfterValidator(_ordered)]
 
 
+def _simple_polygon(pts: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    """A region of the floor: ≥ 3 vertices, non-zero area, no edge crossing another."""
+    if len(pts) < 3:
+        raise ValueError(f"a polygon needs at least 3 vertices [x, y], got {len(pts)}")
+    edges = [(pts[k], pts[(k + 1) % len(pts)]) for k in range(len(pts))]
+    for i, a in enumerate(edges):
+        for j in range(i + 2, len(edges)):
+            if i == 0 and j == len(edges) - 1:
+                continue  # the first and last edges share a vertex
+            if _cross(a, edges[j]):
+                raise ValueError(f"the polygon's edges {i + 1} and {j + 1} cross; give its vertices in order")
+    nxt = pts[1:] + pts[:1]
+    area = 0.5 * sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(pts, nxt, strict=True))
+    if abs(area) <= 1e-12:
+        raise ValueError("the polygon has no area (its vertices lie on one line)")
+    return pts
+
+
+def _cross(a: tuple[tuple[float, float], ...], b: tuple[tuple[float, float], ...]) -> bool:
+    def orient(p: tuple[float, float], q: tuple[float, float], r: tuple[float, float]) -> float:
+        return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+
+    d1, d2 = orient(b[0], b[1], a[0]), orient(b[0], b[1], a[1])
+    d3, d4 = orient(a[0], a[1], b[0]), orient(a[0], a[1], b[1])
+    return d1 * d2 < 0 and d3 * d4 < 0
+
+
+#: A simple polygon of the floor, vertices ``[x, y]`` in order (cell frame, length units).
+Polygon = Annotated[list[tuple[float, float]], AfterValidator(_simple_polygon)]
+
+
+def bounding_box(poly: list[tuple[float, float]]) -> tuple[Range, Range]:
+    """The x and y ranges of a polygon's vertices."""
+    xs, ys = [p[0] for p in poly], [p[1] for p in poly]
+    return (min(xs), max(xs)), (min(ys), max(ys))
+
+
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
@@ -50,6 +87,14 @@ class BaseSpace(_Strict):
     y: Range | None = None
     z: Range | None = None
     rotation: Range | None = None
+    #: A region of the floor instead of the ``x``/``y`` box: the base stands inside it.
+    polygon: Polygon | None = None
+
+    @model_validator(mode="after")
+    def _box_or_polygon(self) -> BaseSpace:
+        if self.polygon is not None and (self.x is not None or self.y is not None):
+            raise ValueError("give the base's region either as `x`/`y` ranges or as a `polygon`, not both")
+        return self
 
 
 class Arc(_Strict):
@@ -83,14 +128,17 @@ class EquipmentSpace(_Strict):
     x: Range | None = None
     y: Range | None = None
     arc: Arc | None = None
+    #: A region of the floor its frame's origin stays inside, instead of ``x``/``y``/``arc``.
+    polygon: Polygon | None = None
     orientation: list[float] | None = Field(None, min_length=1)
     rotation: Range | None = None
     operator_side: Direction | None = None
 
     @model_validator(mode="after")
     def _one_of_each(self) -> EquipmentSpace:
-        if self.arc is not None and (self.x is not None or self.y is not None):
-            raise ValueError("give the place either as `x`/`y` ranges or as an `arc`, not both")
+        places = [self.arc is not None, self.x is not None or self.y is not None, self.polygon is not None]
+        if sum(places) > 1:
+            raise ValueError("give the place as `x`/`y` ranges, an `arc` or a `polygon`: only one of them")
         if self.orientation is not None and self.rotation is not None:
             raise ValueError(
                 "give either `orientation` (choices relative to the robot) or `rotation`, not both"
@@ -143,6 +191,8 @@ class Design(_Strict):
     #: Service scenes to choose among (each must apply to the cell; `optimal`: the
     #: service-order optimiser's order for the candidate's layout).
     scenes: list[SceneName] | None = Field(None, min_length=1)
+    #: Gripper sets to choose among: each one or two ids of the file's `grippers`.
+    grippers: list[Annotated[list[str], Field(min_length=1, max_length=2)]] | None = Field(None, min_length=1)
     objective: ObjectiveSpec = Field(default_factory=ObjectiveSpec)
     search: SearchSpec = Field(default_factory=SearchSpec)  # type: ignore[arg-type]
 
@@ -179,12 +229,14 @@ def variables(design: Design) -> list[Variable]:
     block's order, robot model, scene)."""
     out: list[Variable] = []
     if design.base is not None:
+        out += _polygon_box("design.base.polygon", "base", design.base.polygon)
         for key in ("x", "y", "z", "rotation"):
             r = getattr(design.base, key)
             if r is not None:
                 out.append(Variable(f"design.base.{key}", f"base.{key}", r[0], r[1]))
     for i, e in enumerate(design.equipment):
         p = f"design.equipment[{i}]"
+        out += _polygon_box(f"{p}.polygon", f"equipment.{e.id}", e.polygon)
         for key in ("x", "y", "rotation"):
             r = getattr(e, key)
             if r is not None:
@@ -201,7 +253,24 @@ def variables(design: Design) -> list[Variable]:
         out.append(Variable("design.robots", "robot.model", choices=tuple(design.robots)))
     if design.scenes is not None:
         out.append(Variable("design.scenes", "scene", choices=tuple(design.scenes)))
+    if design.grippers is not None:
+        sets = tuple(gripper_set(s) for s in design.grippers)
+        out.append(Variable("design.grippers", "grippers", choices=sets))
     return out
+
+
+def gripper_set(ids: list[str]) -> str:
+    """A gripper set as one value (``G1`` or ``G1+G2``): a candidate's values stay plain text."""
+    return "+".join(ids)
+
+
+def _polygon_box(path: str, target: str, poly: list[tuple[float, float]] | None) -> list[Variable]:
+    """A polygon region is searched over its bounding box; a candidate outside the
+    polygon is infeasible (robocell.design.bounds), ranked by its distance to it."""
+    if poly is None:
+        return []
+    (x0, x1), (y0, y1) = bounding_box(poly)
+    return [Variable(path, f"{target}.x", x0, x1), Variable(path, f"{target}.y", y0, y1)]
 
 
 def decode(vs: list[Variable], u: Any) -> dict[str, Any]:
