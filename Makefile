@@ -43,8 +43,9 @@ demo: develop
 
 test: develop test-rust test-python lint
 
+# robocell-bench holds the criterion benchmarks only: the tests never compile criterion.
 test-rust:
-	$(CARGO) test --workspace --exclude robocell-py --profile $(PROFILE)
+	$(CARGO) test --workspace --exclude robocell-py --exclude robocell-bench --profile $(PROFILE)
 
 # One pytest worker per core (pytest-xdist): the suite is mostly independent cells,
 # nets and subprocesses.
@@ -70,7 +71,7 @@ schema: develop
 bench: bench-rust bench-python
 
 bench-rust:
-	$(CARGO) bench --workspace --exclude robocell-py
+	$(CARGO) bench -p robocell-bench
 
 bench-python: develop-release
 	$(PIP) install --quiet -r requirements-bench.txt
