@@ -22,9 +22,11 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robocell import _native
+from robocell import configs as _configs
 from robocell.dynamics.api import DynamicsMethods
 from robocell.errors import InputError
 from robocell.ik.api import IKMethods
+from robocell.spatial.pose import Pose, pose_array
 
 Array = NDArray[np.float64]
 
@@ -45,10 +47,11 @@ class Robot(IKMethods, DynamicsMethods):
     :meth:`robocell.models.load`.
     """
 
-    __slots__ = ("_native",)
+    __slots__ = ("_native", "_configs")
 
-    def __init__(self, native: _native.Robot) -> None:
+    def __init__(self, native: _native.Robot, configs: _configs.Configs | None = None) -> None:
         self._native = native
+        self._configs = configs if configs is not None else _configs.empty(native.name)
 
     # ---- construction -------------------------------------------------------------
     @classmethod
@@ -63,21 +66,23 @@ class Robot(IKMethods, DynamicsMethods):
             from robocell.urdf import load_urdf
 
             return load_urdf(p)
-        return cls(_native.Robot.load(str(p)))
+        return cls(*_configs.read_file(str(p)))
 
     @classmethod
     def from_dict(cls, description: dict[str, Any], name: str = "<dict>") -> Robot:
         """Build from a dict with the robot-file schema (see docs/robot-file.md)."""
-        return cls(_native.Robot.parse(json.dumps(description), name))
+        return cls(*_configs.from_dict(description, name))
 
     @classmethod
     def from_text(cls, text: str, name: str = "<text>") -> Robot:
         """Build from robot-file YAML or JSON text."""
-        return cls(_native.Robot.parse(text, name))
+        return cls(*_configs.parse_text(text, name))
 
     def to_dict(self) -> dict[str, Any]:
         """The description in file units; ``Robot.from_dict(r.to_dict())`` is the same robot."""
         result: dict[str, Any] = json.loads(self._native.to_json())
+        if self._configs:
+            result[_configs.FIELD] = _configs.in_units(self._configs, result.get("units", {}), self.prismatic)
         return result
 
     def convert(self, to: str) -> Robot:
@@ -85,7 +90,8 @@ class Robot(IKMethods, DynamicsMethods):
 
         FK of the tool is identical; the link frames differ (see docs/robot-file.md).
         """
-        return Robot(_native.Robot.parse(self._native.convert(to), f"{self.name} ({to})"))
+        native = _native.Robot.parse(self._native.convert(to), f"{self.name} ({to})")
+        return Robot(native, _configs.carried(self._configs, native.name))
 
     # ---- properties ---------------------------------------------------------------
     @property
@@ -201,7 +207,7 @@ class Robot(IKMethods, DynamicsMethods):
         R = Rz(yaw)Ry(pitch)Rx(roll). At a singular set only the sum/difference of the
         outer angles is defined; the third is set to 0.
         """
-        angles, singular = _native.euler_from_matrix(np.ascontiguousarray(T, dtype=float), convention)
+        angles, singular = _native.euler_from_matrix(pose_array(T), convention)
         return np.array(angles), singular
 
     @staticmethod
@@ -212,7 +218,7 @@ class Robot(IKMethods, DynamicsMethods):
         the angle would be NaN): the same check as the IK entry points."""
         from robocell.ik.api import _rigid
 
-        t = _rigid(np.ascontiguousarray(T, dtype=float))
+        t = _rigid(pose_array(T))
         if t.shape != (4, 4):
             raise InputError(f"T must have shape (4, 4), got {t.shape}")
         return np.array(_native.direction_angles_of(t))
@@ -220,7 +226,7 @@ class Robot(IKMethods, DynamicsMethods):
     @staticmethod
     def super_diagonal(T: ArrayLike) -> Array:
         """The six super-diagonal elements (a12, a13, a14, a23, a24, a34) of a transform (§3)."""
-        t = np.asarray(T, dtype=float)
+        t = pose_array(T)
         if t.shape != (4, 4):
             raise InputError(f"T must have shape (4, 4), got {t.shape}")
         return np.array([t[0, 1], t[0, 2], t[0, 3], t[1, 2], t[1, 3], t[2, 3]])
@@ -282,6 +288,81 @@ class Robot(IKMethods, DynamicsMethods):
         if urdf is not None and not Path(urdf).is_file():
             raise InputError(f"urdf: no file `{str(urdf)[:80]}` (the URDF this robot was loaded from)")
         return ViewDisplay(robot_scene(self, None if q is None else _vector(q, self.n), urdf=urdf))
+
+    # ---- Robotics Toolbox habits (docs/rtb.md) ------------------------------------
+    @property
+    def configs(self) -> _configs.Configs:
+        """Named joint configurations from the robot file's ``configs:`` (SI, rad / m):
+        ``robot.configs["qr"]``; the zoo carries the Robotics Toolbox names (qz, qr, qs,
+        qn) where they fit inside the joint limits. Empty when the file has none."""
+        return self._configs
+
+    def fkine_pose(self, q: ArrayLike) -> Pose | list[Pose]:
+        """world_from_tool as a :class:`robocell.Pose` for q (n,), a list of them for Q
+        (N, n). :meth:`fkine` stays the array form (one (N, 4, 4) block for batches)."""
+        T = self.fkine(q)
+        if T.ndim == 2:
+            return Pose._trusted(T)
+        return [Pose._trusted(m) for m in T]
+
+    @classmethod
+    def from_dh(
+        cls,
+        rows: Any,
+        convention: str = "standard",
+        *,
+        qlim: ArrayLike | None = None,
+        offset: ArrayLike | None = None,
+        units: dict[str, str] | None = None,
+        base: Any = None,
+        tool: Any = None,
+        name: str = "dh",
+        joint_names: list[str] | None = None,
+        configs: dict[str, ArrayLike] | None = None,
+    ) -> Robot:
+        """A robot from its DH rows written in code (Robotics Toolbox's ``DHRobot``).
+
+        Each row is ``(theta, d, a, alpha)`` with the string ``"q"`` in place of the
+        joint variable: ``theta = "q"`` for a revolute joint, ``d = "q"`` for a
+        prismatic one. ``convention="standard"``: T = Rz(θ)·Tz(d)·Tx(a)·Rx(α);
+        ``"modified"`` (Craig): a and α are a_(i−1), α_(i−1), T = Rx(α)·Tx(a)·Rz(θ)·Tz(d).
+        ``qlim`` (n, 2), ``offset`` (n,) and ``configs`` are in ``units``
+        (default ``{"length": "m", "angle": "rad"}``; ``"deg"``, ``"mm"``, ``"cm"``
+        allowed); ``base`` / ``tool``: a Pose or (4, 4) array (SI). Details in
+        docs/kinematics.md."""
+        from robocell.dh import description_from_dh
+
+        d = description_from_dh(
+            rows,
+            convention,
+            qlim=qlim,
+            offset=offset,
+            units=units,
+            base=None if base is None else pose_array(base),
+            tool=None if tool is None else pose_array(tool),
+            name=name,
+            joint_names=joint_names,
+            configs=configs,
+        )
+        return cls.from_dict(d, name)
+
+    def with_base(self, base: Any) -> Robot:
+        """The same robot mounted at ``base`` (world_from_base, a Pose or (4, 4), SI)
+        — RTB's ``robot.base = SE3(...)`` for an immutable robot."""
+        return self._with_transform("base", base)
+
+    def with_tool(self, tool: Any) -> Robot:
+        """The same robot with the tool frame ``tool`` (frame_n_from_tool, a Pose or
+        (4, 4), SI) — RTB's ``robot.tool = SE3(...)``."""
+        return self._with_transform("tool", tool)
+
+    def _with_transform(self, field: str, T: Any) -> Robot:
+        from robocell.dh import transform_field
+
+        m = Pose(T).A
+        d = self.to_dict()
+        d[field] = transform_field(m, d.get("units", {}))
+        return Robot.from_dict(d, self.name)
 
 
 __all__ = ["Robot"]

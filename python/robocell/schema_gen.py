@@ -26,9 +26,23 @@ def _pretty(text: str) -> str:
     return text.rstrip("\n") + "\n"
 
 
+#: The robot file's ``configs`` field, read on the Python side (robocell/configs.py).
+CONFIGS_SCHEMA = {
+    "description": "Named joint configurations (e.g. qz, qr): name → one value per joint, in the "
+    "file's units, inside the joint limits.",
+    "type": "object",
+    "propertyNames": {"pattern": "^[A-Za-z_][A-Za-z0-9_]*$"},
+    "additionalProperties": {"type": "array", "items": {"type": "number"}},
+}
+
+
 def robot_schema_text() -> str:
-    """The robot schema as written to the file (pretty JSON, trailing newline)."""
-    return _pretty(_native.robot_schema())
+    """The robot schema as written to the file (pretty JSON, trailing newline): the Rust
+    description types plus the ``configs`` field."""
+    schema = json.loads(_native.robot_schema())
+    schema["properties"]["configs"] = CONFIGS_SCHEMA
+    schema["properties"] = dict(sorted(schema["properties"].items()))
+    return json.dumps(schema, indent=2, ensure_ascii=False) + "\n"
 
 
 def _cell_schema_text() -> str:

@@ -30,6 +30,7 @@ from robocell.ik.results import (
     Track,
     solution_from_dict,
 )
+from robocell.spatial import pose as _pose
 
 
 def _f64(a: ArrayLike) -> Array:
@@ -37,36 +38,24 @@ def _f64(a: ArrayLike) -> Array:
 
 
 #: How far a target's rotation block may be from orthonormal (‖RᵀR − I‖max).
-RIGID_TOLERANCE = 1e-6
+RIGID_TOLERANCE = _pose.RIGID_TOLERANCE
 
 
 def _rigid(a: Array, what: str = "T") -> Array:
     """``a`` (4, 4) or (N, 4, 4) if every matrix is a rigid transform: finite, last row
     [0 0 0 1], an orthonormal rotation block with det +1. The one check of every IK
     entry point (closed form, LM, penalty), so all refuse the same T the same way."""
-    if a.shape[-2:] != (4, 4):
-        raise InputError(f"{what} must have shape (4, 4) or (N, 4, 4), got {a.shape}")
-    batch = a.reshape(-1, 4, 4)
-    for k, m in enumerate(batch):
-        name = what if a.ndim == 2 else f"{what}[{k}]"
-        if not np.all(np.isfinite(m)):
-            raise InputError(f"{name} has a value that is not finite")
-        if np.abs(m[3] - (0.0, 0.0, 0.0, 1.0)).max() > 1e-9:
-            raise InputError(
-                f"{name} is not a rigid transform: its last row must be [0, 0, 0, 1], got {m[3].tolist()}"
-            )
-        r = m[:3, :3]
-        err = float(np.abs(r.T @ r - np.eye(3)).max())
-        if err > RIGID_TOLERANCE or np.linalg.det(r) < 0:
-            raise InputError(
-                f"{name} is not a rigid transform: its rotation block is not orthonormal with det +1 "
-                f"(‖RᵀR − I‖ = {err:.3g}, det = {np.linalg.det(r):.6g})"
-            )
-    return a
+    return _pose.check_rigid(a, what)
+
+
+def _pose_f64(T: Any) -> Array:
+    """A target as a float64 array: (4, 4) arrays, :class:`robocell.Pose`, spatialmath
+    ``SE3`` (one or many values) and sequences of them."""
+    return _pose.pose_array(T)
 
 
 def _targets(T: ArrayLike) -> tuple[Array, bool]:
-    a = _rigid(_f64(T))
+    a = _rigid(_pose_f64(T))
     if a.shape == (4, 4):
         return a.reshape(1, 4, 4), True
     if a.ndim == 3 and a.shape[1:] == (4, 4):
@@ -150,7 +139,7 @@ class IKMethods:
             diagnose=diagnose,
             **_mask_args(mask),
         )
-        Ta = _rigid(_f64(T))
+        Ta = _rigid(_pose_f64(T))
         if Ta.shape == (4, 4) and (q0 is None or np.ndim(q0) == 1):
             # one target: the direct path (no batch arrays)
             q1 = None if q0 is None else _f64(q0).tolist()
@@ -191,7 +180,7 @@ class IKMethods:
         verified by FK; those outside the limits are listed in ``dropped``. Which closed
         form applies is decided from the geometry (see ``ikine_a_method``); raises
         ``ModelError`` when none does."""
-        Ta = _f64(T)
+        Ta = _pose_f64(T)
         if Ta.shape != (4, 4):
             raise InputError(f"T must have shape (4, 4), got {Ta.shape}")
         d = json.loads(_native.ik_analytic(self._native, _rigid(Ta)))
@@ -231,7 +220,7 @@ class IKMethods:
         around the cycle."""
         q, ok, reason, iters, searches, res = _native.ik_near(
             self._native,
-            _f64(T),
+            _rigid(_pose_f64(T)),
             None if q_ref is None else [float(v) for v in _f64(q_ref)],
             branch,
             tol_position=tol_position,
@@ -284,7 +273,7 @@ class IKMethods:
         d = json.loads(
             _native.ik_penalty(
                 self._native,
-                _f64(T),
+                _pose_f64(T),
                 vec(q0),
                 h=vec(h),
                 dq=vec(dq),

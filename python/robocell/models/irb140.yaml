@@ -25,6 +25,12 @@ source: >-
 convention: standard
 units: {length: m, angle: deg}
 gravity: [0, 0, -9.81]
+# Named configurations. q2 here = RTB IRB140's q2 + 90°, so RTB's qz (all zeros) is
+# [0, 90, 0, 0, 0, 0] here; `home` is ABB's calibration pose q = 0. RTB's qr
+# [0, -90, 90, 0, 90, -90] is left out: its q3 = +90° is outside axis 3's range [-230, 50].
+configs:
+  qz: [0, 90, 0, 0, 0, 0]
+  home: [0, 0, 0, 0, 0, 0]
 joints:
   - {name: axis1, theta: q, s: 0.352, a: 0.070, alpha: -90, limits: [-180, 180], velocity_limit: 200}
   - {name: axis2, theta: q, offset: -90, s: 0, a: 0.360, alpha: 0, limits: [-90, 110], velocity_limit: 200}

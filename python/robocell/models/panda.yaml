@@ -25,6 +25,10 @@ convention: modified
 units: {length: m, angle: rad}
 gravity: [0, 0, -9.81]
 tool: {xyz: [0, 0, 0.107], rpy: [0, 0, 0]}
+# Named configuration: RTB Panda's qr (ready). RTB's qz (all zeros) is left out: joint 4's
+# range [-3.0718, -0.0698] rad excludes 0.
+configs:
+  qr: [0, -0.3, 0, -2.2, 0, 2.0, 0.7853981633974483]
 joints:
   - name: joint1
     a: 0

@@ -32,6 +32,14 @@ convention: standard
 units: {length: m, angle: deg}
 gravity: [0, 0, -9.81]
 base: {xyz: [0, 0, 0.67183], rpy: [0, 0, 0]}
+# Named configurations: RTB Puma560's qz, qr (ready: arm straight up), qs (stretched:
+# arm horizontal) and qn (nominal: a dextrous working pose). RTB writes qn's q3 as
+# +180°, outside the q3 range [-225, 45]; -180° is the same joint angle and inside.
+configs:
+  qz: [0, 0, 0, 0, 0, 0]
+  qr: [0, 90, -90, 0, 0, 0]
+  qs: [0, 0, -90, 0, 0, 0]
+  qn: [0, 45, -180, 0, 45, 0]
 joints:
   - name: q1
     theta: q

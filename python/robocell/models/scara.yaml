@@ -17,6 +17,10 @@ source: >-
 convention: standard
 units: {length: m, angle: deg}
 gravity: [0, 0, -9.81]
+# Named configurations: RTB Cobra600's qz and qr (both all zeros: arm stretched along x0).
+configs:
+  qz: [0, 0, 0, 0]
+  qr: [0, 0, 0, 0]
 joints:
   - name: j1
     theta: q

@@ -22,6 +22,10 @@ source: >-
 convention: standard
 units: {length: m, angle: deg}
 gravity: [0, 0, -9.81]
+# Named configurations: RTB UR5's qz and qr.
+configs:
+  qz: [0, 0, 0, 0, 0, 0]
+  qr: [180, 0, 0, 0, 90, 0]
 joints:
   - name: shoulder_pan
     theta: q

@@ -1,0 +1,190 @@
+"""Named joint configurations of a robot file: the optional ``configs:`` field.
+
+A mapping from a name to one joint vector, in the file's units (``units: {angle: deg}``
+→ revolute values in degrees; ``length`` for prismatic values), e.g. the Robotics
+Toolbox names ``qz`` (all zeros), ``qr`` (ready), ``qs`` (stretched), ``qn`` (nominal):
+
+    configs:
+      qz: [0, 0, 0, 0, 0, 0]
+      qr: [0, 90, -90, 0, 0, 0]
+
+Each name is an identifier (letters, digits, ``_``; not starting with a digit), each
+vector has one value per joint, finite and inside the joint's ``limits`` when it has
+them. ``Robot.configs[name]`` is the vector in SI (rad / m).
+
+The compiled robot reader knows nothing of ``configs:``: a file that has the field is
+read by the located document reader, the field is validated here (errors name file,
+line and field) and the rest is given to the compiled reader, whose errors are located
+back in the original file by their field path.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from robocell import _native
+from robocell._reader import Doc, clip, max_file_bytes, parse_document, read_text
+from robocell.errors import InputError, ModelError
+
+Array = NDArray[np.float64]
+
+FIELD = "configs"
+_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+_LENGTH_SI = {"m": 1.0, "cm": 0.01, "mm": 0.001}
+_ANGLE_SI = {"rad": 1.0, "deg": math.pi / 180.0}
+_LOCATION = re.compile(r"^.*?:\d+(?::\d+)?: (?:at `[^`]*`: )?")
+
+
+class UnknownConfig(InputError, KeyError):
+    """No configuration of that name (a ``KeyError`` too, so ``in`` and ``get`` work)."""
+
+    def __str__(self) -> str:
+        return self.message
+
+
+@dataclass(frozen=True)
+class Configs(Mapping[str, Array]):
+    """Named joint configurations, read-only: ``configs["qr"]`` is an (n,) SI array
+    (rad / m)."""
+
+    robot: str
+    si: dict[str, Array]
+
+    def __getitem__(self, name: str) -> Array:
+        try:
+            return self.si[name]
+        except (KeyError, TypeError):
+            known = ", ".join(self.si) or "none (the robot file has no `configs:`)"
+            raise UnknownConfig(f"{self.robot} has no configuration `{clip(name)}`; known: {known}") from None
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.si)
+
+    def __len__(self) -> int:
+        return len(self.si)
+
+    def __repr__(self) -> str:
+        inner = ", ".join(f"{k}={np.round(v, 6).tolist()}" for k, v in self.si.items())
+        return f"Configs({inner})"
+
+
+def empty(robot: str) -> Configs:
+    return Configs(robot, {})
+
+
+def scales(units: dict[str, str], prismatic: list[bool]) -> Array:
+    """SI per file unit of each joint's value (length unit for prismatic joints)."""
+    length = _LENGTH_SI[units.get("length", "m")]
+    angle = _ANGLE_SI[units.get("angle", "rad")]
+    return np.array([length if p else angle for p in prismatic])
+
+
+def in_units(configs: Configs, units: dict[str, str], prismatic: list[bool]) -> dict[str, list[float]]:
+    """The configurations written in a file's ``units`` (the inverse of reading them)."""
+    s = scales(units, prismatic)
+    return {k: [float(x) for x in v / s] for k, v in configs.si.items()}
+
+
+def validate(doc: Doc, raw: Any, native: _native.Robot, path: str = FIELD) -> Configs:
+    """The ``configs`` value ``raw`` of ``doc`` checked against the robot it belongs to."""
+    if not isinstance(raw, dict):
+        raise doc.error(path, "expected a mapping from a configuration name to one value per joint")
+    file = json.loads(native.to_json())
+    units = file.get("units", {})
+    joints = file["joints"]
+    scale = scales(units, native.prismatic)
+    si: dict[str, Array] = {}
+    for name, v in raw.items():
+        where = f"{path}.{name}"
+        if not _NAME.match(name):
+            raise doc.error(
+                where, f"`{clip(name)}` is not a name: use letters, digits and _ (e.g. qr, ready)"
+            )
+        q = doc.numbers(where, v, native.n)
+        for i, (x, joint) in enumerate(zip(q, joints, strict=True)):
+            lim = joint.get("limits")
+            if lim and not (lim[0] <= x <= lim[1]):
+                unit = units.get("length", "m") if native.prismatic[i] else units.get("angle", "rad")
+                raise doc.error(
+                    f"{where}[{i}]",
+                    f"{x:g} {unit} is outside joint {i + 1}'s limits [{lim[0]:g}, {lim[1]:g}] {unit} "
+                    f"(values are in the file's units)",
+                )
+        a = np.asarray(q, dtype=np.float64) * scale
+        a.setflags(write=False)
+        si[name] = a
+    return Configs(native.name, si)
+
+
+def _relocated(err: ModelError, doc: Doc) -> ModelError:
+    """A compiled-reader error on the file without ``configs`` placed back in ``doc``."""
+    rest = _LOCATION.sub("", err.message, count=1)
+    if err.path:
+        return doc.error(err.path, rest)
+    return ModelError(f"{doc.file}: {rest}", file=doc.file)
+
+
+def parse_text(text: str, name: str) -> tuple[_native.Robot, Configs]:
+    """A robot file's text (YAML/JSON) → the compiled robot and its configurations."""
+    if FIELD not in text:  # the common case: the compiled reader alone, unchanged
+        native = _native.Robot.parse(text, name)
+        return native, empty(native.name)
+    doc = parse_document(text, name)
+    if not isinstance(doc.value, dict) or FIELD not in doc.value:
+        native = _native.Robot.parse(text, name)
+        return native, empty(native.name)
+    rest = {k: v for k, v in doc.value.items() if k != FIELD}
+    try:
+        native = _native.Robot.parse(json.dumps(rest), name)
+    except ModelError as err:
+        raise _relocated(err, doc) from None
+    return native, validate(doc, doc.value[FIELD], native)
+
+
+def read_file(path: str) -> tuple[_native.Robot, Configs]:
+    """A robot file (.yaml/.yml/.json) → the compiled robot and its configurations."""
+    if not _mentions_configs(path):  # unchanged: the compiled reader reads the file itself
+        native = _native.Robot.load(path)
+        return native, empty(native.name)
+    text, name = read_text(path, "robot file")
+    return parse_text(text, name)
+
+
+def _mentions_configs(path: str) -> bool:
+    try:
+        p = Path(path)
+        if p.stat().st_size > max_file_bytes():
+            return False  # the compiled reader reports the size
+        return FIELD.encode() in p.read_bytes()
+    except OSError:
+        return False  # the compiled reader reports what is wrong
+
+
+def from_dict(description: dict[str, Any], name: str) -> tuple[_native.Robot, Configs]:
+    """A robot description dict (robot-file schema, ``configs`` optional)."""
+    if not isinstance(description, dict):
+        raise InputError(
+            f"a robot description is a dict with the robot-file schema, got {type(description).__name__}"
+        )
+    rest = {k: v for k, v in description.items() if k != FIELD}
+    native = _native.Robot.parse(json.dumps(rest), name)
+    if FIELD not in description:
+        return native, empty(native.name)
+    return native, validate(Doc(name, description, {}), description[FIELD], native)
+
+
+def carried(configs: Configs, robot: str) -> Configs:
+    """The same configurations on a robot with the same joints (a converted robot)."""
+    return Configs(robot, dict(configs.si))
+
+
+__all__ = ["Configs", "UnknownConfig", "parse_text", "read_file", "from_dict"]
