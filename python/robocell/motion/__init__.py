@@ -12,6 +12,8 @@
   least-time scaling (:meth:`Spline.scale_to_limits`).
 - Cartesian straight-line and circular-arc gripper paths (:class:`CartesianPath`)
   with a law along the arc length, for departure and approach segments.
+- Robotics Toolbox-style helpers: :func:`jtraj` (joint-space quintic with q, q̇, q̈
+  samples) and :func:`ctraj` (straight-line poses with SLERP orientation).
 
 Units are SI: joint values in rad (revolute) or m (prismatic), time in s.
 Arrays returned by ``sample`` have shape ``(len(t), n_joints)``.
@@ -688,8 +690,13 @@ def read_plan(path: str | Path) -> Plan:
     )
 
 
+from robocell.motion.interpolation import JointTrajectory, ctraj, jtraj  # noqa: E402
+
 __all__ = [
     "CartesianPath",
+    "JointTrajectory",
+    "ctraj",
+    "jtraj",
     "JerkLimitedMove",
     "double_s_sync",
     "CartesianSamples",
