@@ -7,6 +7,7 @@ functions here need no robot.
 """
 
 from robocell.ik.api import IKMethods
+from robocell.ik.branches import branch_bits, branch_name
 from robocell.ik.functions import (
     arc,
     central_differences,
@@ -43,6 +44,8 @@ __all__ = [
     "Rates",
     "Track",
     "arc",
+    "branch_bits",
+    "branch_name",
     "central_differences",
     "lagrange",
     "lagrange_polynomial",

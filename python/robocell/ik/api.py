@@ -205,7 +205,7 @@ class IKMethods:
         T: ArrayLike,
         q_ref: ArrayLike | None = None,
         *,
-        branch: int | None = None,
+        branch: int | str | None = None,
         mask: Any = None,
         seed: int = 0,
         tol_position: float = 1e-9,
@@ -213,11 +213,16 @@ class IKMethods:
         max_searches: int = 100,
     ) -> IKSolution:
         """One solution of ``T`` (4, 4), chosen consistently: with a closed form, the
-        solution on ``branch`` (bits as in :class:`AnalyticSolutions`) or else the one
+        solution on ``branch`` (bits as in :class:`AnalyticSolutions`, or a config
+        string like ``"lun"``, :mod:`robocell.ik.branches`) or else the one
         nearest ``q_ref``, polished by LM; without one (or when it finds none inside the
         limits), ``ikine_LM`` started at ``q_ref``. For a planner: pass the previous
         characteristic point's q as ``q_ref`` (or fix ``branch``) to keep one branch
         around the cycle."""
+        if branch is not None:
+            from robocell.ik.branches import branch_bits
+
+            branch = branch_bits(branch)
         q, ok, reason, iters, searches, res = _native.ik_near(
             self._native,
             _rigid(_pose_f64(T)),

@@ -81,7 +81,8 @@ class Dropped:
 class AnalyticSolutions:
     """Every closed-form solution of a pose: ``solutions`` (k, n) inside the limits (each
     verified by FK), their ``branches`` (bit 0 shoulder / first root, bit 1 elbow,
-    bit 2 wrist flip), the ``dropped`` ones and the ``method`` used."""
+    bit 2 wrist flip; ``names`` gives them as RTB config strings like ``"lun"``, see
+    :mod:`robocell.ik.branches`), the ``dropped`` ones and the ``method`` used."""
 
     solutions: Array
     branches: list[int]
@@ -99,8 +100,19 @@ class AnalyticSolutions:
         d = np.max(np.abs(self.solutions - np.asarray(q_ref, dtype=float)), axis=1)
         return self.solutions[int(np.argmin(d))]
 
-    def branch(self, bits: int) -> Array | None:
-        """The solution on branch ``bits``, or None when it is not reachable in limits."""
+    @property
+    def names(self) -> list[str]:
+        """Each solution's branch as an RTB config string (``"run"``, ``"ldf"`` …)."""
+        from robocell.ik.branches import branch_name
+
+        return [branch_name(b) for b in self.branches]
+
+    def branch(self, bits: int | str) -> Array | None:
+        """The solution on branch ``bits`` (a number 0–7 or a config string such as
+        ``"lun"`` / ``"left up noflip"``), or None when it is not reachable in limits."""
+        from robocell.ik.branches import branch_bits
+
+        bits = branch_bits(bits)
         for q, b in zip(self.solutions, self.branches, strict=True):
             if b == bits:
                 return q
