@@ -60,6 +60,11 @@ def _row(row: Any, i: int) -> dict[str, Any]:
     }
 
 
+def length_scale(units: dict[str, str]) -> float:
+    """Metres per file length unit."""
+    return _LENGTH[units.get("length", "m")]
+
+
 def transform_field(m: np.ndarray, units: dict[str, str]) -> dict[str, Any]:
     """A fixed transform (4, 4, SI) as the robot file's ``{matrix}`` in file length units."""
     scale = _LENGTH[units.get("length", "m")]

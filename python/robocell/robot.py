@@ -346,6 +346,29 @@ class Robot(IKMethods, DynamicsMethods):
         )
         return cls.from_dict(d, name)
 
+    @property
+    def reach(self) -> float:
+        """An upper bound (m) of the distance from the base frame's origin to the tool
+        point: Σ|a_i| + Σ|S_i| of the DH rows (joint origins' |xyz| for general joints),
+        the largest prismatic stroke and offset, and the tool's translation — RTB's
+        ``robot.reach``. No pose farther than this from the base origin is reachable."""
+        from robocell.dh import length_scale
+
+        d = self.to_dict()
+        scale = length_scale(d.get("units", {}))
+        total = 0.0
+        for joint, prismatic in zip(d["joints"], self.prismatic, strict=True):
+            if "xyz" in joint:
+                total += float(np.linalg.norm(joint["xyz"]))
+            for key in ("a", "s"):
+                v = joint.get(key)
+                if isinstance(v, (int, float)):
+                    total += abs(float(v))
+            if prismatic:
+                lim = joint.get("limits") or [0.0, 0.0]
+                total += max(abs(float(lim[0])), abs(float(lim[1]))) + abs(float(joint.get("offset") or 0.0))
+        return total * scale + float(np.linalg.norm(self.tool[:3, 3]))
+
     def with_base(self, base: Any) -> Robot:
         """The same robot mounted at ``base`` (world_from_base, a Pose or (4, 4), SI)
         — RTB's ``robot.base = SE3(...)`` for an immutable robot."""

@@ -6,7 +6,8 @@ taking the parsed arguments and returning the exit status. Modules are found
 automatically, so a capability adds its command without touching this file.
 
 Every robocell error ends as one readable line on stderr and exit status 2; no
-traceback reaches the user (set ``ROBOCELL_DEBUG=1`` to see one).
+traceback reaches the user (set ``ROBOCELL_DEBUG=1`` to see one). A closed stdout
+(``robocell … | head``) ends the command quietly with status 141.
 """
 
 from __future__ import annotations
@@ -30,6 +31,9 @@ def build_parser() -> argparse.ArgumentParser:
         description="Design and verify robotic work cells (robot models, motion, dynamics, "
         "n-pods, Petri nets, cell planning).",
     )
+    from robocell import __version__
+
+    parser.add_argument("--version", action="version", version=f"robocell {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
     for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
@@ -59,6 +63,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         status = args.func(args)
+        sys.stdout.flush()  # a closed pipe shows here, not at interpreter exit
+    except BrokenPipeError:
+        return _closed_pipe()
     except RobocellError as err:
         if os.environ.get("ROBOCELL_DEBUG"):
             raise
@@ -81,6 +88,22 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("robocell: interrupted", file=sys.stderr)
         return 130
     return int(status or 0)
+
+
+#: Exit status when the reader of stdout went away (``robocell … | head``): 128 + SIGPIPE.
+EXIT_CLOSED_PIPE = 141
+
+
+def _closed_pipe() -> int:
+    """The reader closed stdout: stop quietly. stdout is pointed at the null device so
+    the interpreter's last flush at exit cannot raise again (Python docs, "Note on
+    SIGPIPE")."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
+    return EXIT_CLOSED_PIPE
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import sys
 from typing import Any
 
@@ -51,3 +52,55 @@ def _default(o: Any) -> Any:
 
 def matrix_text(m: np.ndarray, fmt: str = "{:>11.6f}") -> str:
     return "\n".join("  [" + " ".join(fmt.format(v) for v in row) + " ]" for row in np.asarray(m))
+
+
+# ---- unit slips: one warning line on stderr, the command still runs -------------------
+def warn(message: str) -> None:
+    """One ``robocell: warning: …`` line on stderr."""
+    print(f"robocell: warning: {message}", file=sys.stderr)
+
+
+def unit_slip(robot: Any, values: list[float], deg: bool, mm: bool, what: str = "--q") -> str | None:
+    """Why ``values`` (as typed, file units of the flags) look like degrees given as
+    radians — a revolute value with |q| > 2π or beyond the joint's limits without
+    ``--deg`` — or millimetres given as metres (a prismatic value beyond its limits
+    that /1000 is inside, without ``--mm``); None when they look right."""
+    if len(values) != robot.n:
+        return None
+    qlim = robot.qlim
+    for i, (v, prismatic) in enumerate(zip(values, robot.prismatic, strict=True)):
+        lo, hi = float(qlim[i, 0]), float(qlim[i, 1])
+        if prismatic:
+            if not mm and not (lo <= v <= hi) and lo <= v / 1000.0 <= hi:
+                return (
+                    f"{what}: joint {i + 1} = {v:g} m is outside its limits [{lo:g}, {hi:g}] m "
+                    f"but {v / 1000.0:g} m is inside; were the lengths millimetres? add --mm"
+                )
+        elif not deg and (abs(v) > 2.0 * math.pi or not (lo <= v <= hi)):
+            why = "beyond ±2π" if abs(v) > 2.0 * math.pi else f"outside its limits [{lo:.4g}, {hi:.4g}] rad"
+            return (
+                f"{what}: joint {i + 1} = {v:g} rad is {why}; "
+                f"were the angles degrees ({v:g}° = {math.radians(v):.4g} rad)? add --deg"
+            )
+    return None
+
+
+def warn_unit_slip(robot: Any, values: list[float], deg: bool, mm: bool, what: str = "--q") -> None:
+    """:func:`unit_slip` as a warning line."""
+    msg = unit_slip(robot, values, deg, mm, what)
+    if msg:
+        warn(msg)
+
+
+def warn_out_of_reach(robot: Any, T: np.ndarray, mm: bool) -> None:
+    """A warning when the target lies beyond the robot's reach (``Robot.reach``, an upper
+    bound) from its base origin, and would be inside it had its lengths been millimetres."""
+    if mm:
+        return
+    distance = float(np.linalg.norm(np.asarray(T)[:3, 3] - robot.base[:3, 3]))
+    reach = float(robot.reach)
+    if distance > reach and distance / 1000.0 <= reach:
+        warn(
+            f"the target is {distance:.4g} m from the base, beyond {robot.name}'s reach of {reach:.4g} m; "
+            f"were the lengths millimetres ({distance / 1000.0:.4g} m)? add --mm"
+        )

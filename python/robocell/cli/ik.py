@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from robocell import _native
-from robocell.cli._common import joint_values, parse_floats, print_json
+from robocell.cli._common import joint_values, parse_floats, print_json, warn_out_of_reach, warn_unit_slip
 from robocell.errors import InputError
 
 ROBOT_HELP = "robot file (.yaml/.json/.urdf) or zoo name (e.g. puma560)"
@@ -75,9 +75,12 @@ def run(args: argparse.Namespace) -> int:
 
     robot = Robot.load(args.robot)
     T = pose_matrix(args)
+    warn_out_of_reach(robot, T, args.mm)
     q0 = None
     if args.q0 is not None:
-        q0 = joint_values(robot, parse_floats(args.q0, "--q0"), args.deg, args.mm, "--q0")
+        values = parse_floats(args.q0, "--q0")
+        warn_unit_slip(robot, values, args.deg, args.mm, "--q0")
+        q0 = joint_values(robot, values, args.deg, args.mm, "--q0")
     record: dict[str, Any] = {"robot": robot.name, "target": T.tolist()}
     ok = False
     if args.method in ("lm", "all"):

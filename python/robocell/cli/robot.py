@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from robocell.cli._common import joint_values, matrix_text, parse_floats, print_json
+from robocell.cli._common import joint_values, matrix_text, parse_floats, print_json, unit_slip, warn
 from robocell.errors import InputError
 from robocell.robot import ANGLE_CONVENTIONS, Robot
 
@@ -196,6 +196,7 @@ def _fk_record(robot: Robot, q: np.ndarray, which: str, every: bool) -> dict[str
 
 def _read_q_file(robot: Robot, path: str, deg: bool, mm: bool) -> list[np.ndarray]:
     rows: list[np.ndarray] = []
+    slip: str | None = None
     with open(path, newline="") as fh:
         for lineno, row in enumerate(csv.reader(fh), start=1):
             cells = [c.strip() for c in row if c.strip()]
@@ -207,7 +208,10 @@ def _read_q_file(robot: Robot, path: str, deg: bool, mm: bool) -> list[np.ndarra
                 if lineno == 1:
                     continue  # header
                 raise InputError(f"{path}:{lineno}: not a row of numbers: {','.join(cells)}") from None
+            slip = slip or unit_slip(robot, values, deg, mm, what=f"{path}:{lineno}")
             rows.append(joint_values(robot, values, deg, mm, what=f"{path}:{lineno}"))
+    if slip:
+        warn(slip + " (first such row)")
     if not rows:
         raise InputError(f"{path}: no configurations found")
     return rows
@@ -218,7 +222,11 @@ def fk(args: argparse.Namespace) -> int:
     if args.q_file:
         qs = _read_q_file(robot, args.q_file, args.deg, args.mm)
     else:
-        qs = [joint_values(robot, parse_floats(args.q, "--q"), args.deg, args.mm)]
+        values = parse_floats(args.q, "--q")
+        slip = unit_slip(robot, values, args.deg, args.mm)
+        if slip:
+            warn(slip)
+        qs = [joint_values(robot, values, args.deg, args.mm)]
     records = [_fk_record(robot, q, args.angles, args.all) for q in qs]
     if args.json:
         print_json(records if args.q_file else records[0])
