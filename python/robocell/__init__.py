@@ -1,6 +1,7 @@
 """robocell — design and verify robotic work cells.
 
-Serial manipulators from their kinematic pair (DH) table (:class:`Robot`), motion
+Serial manipulators from their kinematic pair (DH) table (:class:`Robot`), poses
+(:class:`Pose`, SE(3) in the habits of spatialmath's ``SE3``), motion
 laws and joint splines (:mod:`robocell.motion`), parallel n-pods
 (:mod:`robocell.parallel`), Petri nets of the cell logic (:mod:`robocell.petri`)
 and the cell planner. Internal units are SI (m, rad, s, kg, N, N·m).
@@ -19,8 +20,9 @@ from robocell.errors import (
     RobocellError,
 )
 from robocell.robot import Robot
+from robocell.spatial import Pose
 
-_SUBPACKAGES = ("cell", "dynamics", "ik", "motion", "parallel", "petri", "schedule", "urdf")
+_SUBPACKAGES = ("cell", "dynamics", "ik", "motion", "parallel", "petri", "schedule", "spatial", "urdf")
 
 
 def __getattr__(name: str) -> object:
@@ -40,6 +42,7 @@ def __getattr__(name: str) -> object:
 __all__ = [
     "__version__",
     "Robot",
+    "Pose",
     "models",
     "RobocellError",
     "ModelError",

@@ -149,6 +149,8 @@ class Pose:
     """
 
     __slots__ = ("_A",)
+    #: ``array @ pose`` defers to :meth:`__rmatmul__` (a Pose, not a bare array).
+    __array_ufunc__ = None
 
     def __init__(self, A: Any = None) -> None:
         if A is None:
