@@ -31,6 +31,7 @@ PACKAGES = (
     "robocell.parallel",
     "robocell.dynamics",
     "robocell.ik",
+    "robocell.spatial",
 )
 #: Entry points that take no input worth fuzzing or that write files/plots.
 SKIP = {"plot", "show", "save", "write_csv", "animate", "to_svg", "write_report", "render_html"}
@@ -45,7 +46,8 @@ def _instances() -> dict[type, Any]:
     net = Net.classic("mutex", 2)
     plan = read_plan(ROOT / "examples/plans/pick_434.yaml")
     pod = NPod.load(ROOT / "examples/platforms/hexapod.yaml")
-    objs = [robot, net, net.reachability(), plan, plan.spline, pod]
+    pose = robocell.Pose.RPY([0.1, 0.2, 0.3], t=[0.4, 0.0, 0.5])
+    objs = [robot, net, net.reachability(), plan, plan.spline, pod, pose]
     return {type(o): o for o in objs}
 
 
@@ -141,6 +143,14 @@ def test_enough_entry_points_are_enumerated() -> None:
         "robocell.petri.Net.isomorphic",
         "robocell.motion.Spline.check",
         "robocell.parallel.NPod.ik",
+        "robocell.Pose.interp",
+        "robocell.Robot.from_dh",
+        "robocell.Robot.fkine_pose",
+        "robocell.Robot.with_base",
+        "robocell.motion.jtraj",
+        "robocell.motion.ctraj",
+        "robocell.ik.branch_bits",
+        "robocell.spatial.pose_array",
     ):
         assert any(n == must or n.startswith(must) for n in names), must
 

@@ -103,7 +103,10 @@ def validate(doc: Doc, raw: Any, native: _native.Robot, path: str = FIELD) -> Co
     joints = file["joints"]
     scale = scales(units, native.prismatic)
     si: dict[str, Array] = {}
-    for name, v in raw.items():
+    # file order (the located reader's mapping is sorted by key; its marks keep the order)
+    order = sorted(raw, key=lambda k: doc.marks.get(f"{path}.{k}", (math.inf, math.inf)))
+    for name in order:
+        v = raw[name]
         where = f"{path}.{name}"
         if not _NAME.match(name):
             raise doc.error(

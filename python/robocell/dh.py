@@ -50,7 +50,8 @@ def _row(row: Any, i: int) -> dict[str, Any]:
     theta, d, a, alpha = row
     if (theta == VARIABLE) == (d == VARIABLE):
         raise InputError(
-            f"rows[{i}] = {tuple(row)!r}: exactly one of theta (revolute) and d (prismatic) must be {VARIABLE!r}"
+            f"rows[{i}] = {tuple(row)!r}: exactly one of theta (revolute) and d (prismatic) "
+            f"must be {VARIABLE!r}"
         )
     return {
         "theta": VARIABLE if theta == VARIABLE else _number(theta, f"rows[{i}] theta"),

@@ -45,7 +45,9 @@ def branch_name(bits: int, words: bool = False) -> str:
     """The config string of branch ``bits`` (0–7): e.g. 0 → ``"run"``, 5 → ``"ldf"``;
     ``words=True`` → ``"right up noflip"``."""
     if isinstance(bits, bool) or not isinstance(bits, int) or not 0 <= bits <= 7:
-        raise InputError(f"branch = {bits!r}; a branch number is 0–7 (bit 0 shoulder, bit 1 elbow, bit 2 wrist)")
+        raise InputError(
+            f"branch = {bits!r}; a branch number is 0–7 (bit 0 shoulder, bit 1 elbow, bit 2 wrist)"
+        )
     b0, b1, b2 = bits & 1, (bits >> 1) & 1, (bits >> 2) & 1
     letters = (PAIRS[0][b0], "u" if b1 == b0 else "d", PAIRS[2][b2])
     return " ".join(LETTER_WORDS[c] for c in letters) if words else "".join(letters)

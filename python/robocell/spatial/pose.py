@@ -312,7 +312,9 @@ class Pose:
         return hash(self._A.tobytes())
 
     def allclose(self, other: Pose | ArrayLike, atol: float = 1e-9) -> bool:
-        """Whether every matrix element is within ``atol`` of ``other``'s."""
+        """Whether every matrix element is within ``atol`` (≥ 0) of ``other``'s."""
+        if not (math.isfinite(atol) and atol >= 0):
+            raise InputError(f"atol = {atol!r} must be a finite number ≥ 0")
         return bool(np.allclose(self._A, pose_array(other), rtol=0.0, atol=atol))
 
     # ---- interop -----------------------------------------------------------------
