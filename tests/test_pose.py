@@ -83,6 +83,13 @@ def test_rpy_and_eul_against_closed_forms_and_robocell_angles(seed: int) -> None
     np.testing.assert_allclose(z.eul("zxz"), [psi, theta, phi], atol=1e-12)
 
 
+def test_singular_sets_put_the_sum_in_the_last_angle() -> None:
+    # pitch = π/2: R = Rz(y)·Ry(π/2)·Rx(r) depends on y − r only; roll is set to 0
+    np.testing.assert_allclose(Pose.RPY([0.3, math.pi / 2, 0.2]).rpy(), [0, math.pi / 2, -0.1], atol=1e-12)
+    # θ = 0: Rz(φ)·Rz(ψ) depends on φ + ψ only; φ is set to 0
+    np.testing.assert_allclose(Pose.Eul([0.3, 0.0, 0.2]).eul(), [0, 0, 0.5], atol=1e-12)
+
+
 def test_elementary_rotations_and_translation() -> None:
     np.testing.assert_allclose(Pose.Rx(0.3).R, rx(0.3), atol=1e-15)
     np.testing.assert_allclose(Pose.Ry(30, unit="deg").R, ry(math.radians(30)), atol=1e-15)
@@ -215,6 +222,15 @@ def test_se3_round_trip_and_acceptance() -> None:
     assert Pose.from_se3(se3) == Pose(a)
     np.testing.assert_allclose(Pose(a).rpy(), se3.rpy(), atol=1e-12)
     np.testing.assert_allclose(Pose(a).eul(), se3.eul(), atol=1e-12)
+    singular_sets = (
+        Pose.RPY([0.3, math.pi / 2, 0.2]),
+        Pose.Eul([0.3, 0.0, 0.2]),
+        Pose.Eul([0.3, math.pi, 0.2]),
+    )
+    for singular in singular_sets:
+        np.testing.assert_allclose(singular.rpy(), singular.to_se3().rpy(), atol=1e-12)
+        np.testing.assert_allclose(singular.eul(), singular.to_se3().eul(), atol=1e-12)
+    assert (sm.SE3.Rx(0.3) * Pose.Trans(1, 0, 0)).allclose(sm.SE3.Rx(0.3).A @ Pose.Trans(1, 0, 0).A, 1e-15)
     puma = Robot.load("puma560")
     q = np.array([0.2, 0.4, -0.6, 0.5, 0.7, 0.3])
     T = puma.fkine(q)

@@ -41,6 +41,7 @@ FIELD = "configs"
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 _LENGTH_SI = {"m": 1.0, "cm": 0.01, "mm": 0.001}
 _ANGLE_SI = {"rad": 1.0, "deg": math.pi / 180.0}
+_BLOCK = re.compile(r"^configs:[ \t]*(?:#.*)?$", re.M)
 _LOCATION = re.compile(r"^.*?:\d+(?::\d+)?: (?:at `[^`]*`: )?")
 
 
@@ -136,11 +137,36 @@ def _relocated(err: ModelError, doc: Doc) -> ModelError:
     return ModelError(f"{doc.file}: {rest}", file=doc.file)
 
 
+def _block(text: str) -> tuple[str, str] | None:
+    """(text with the block blanked, the block) when ``configs:`` is one top-level YAML
+    block (``configs:`` at column 0, its entries indented below): the block's lines are
+    replaced by empty lines, so every other line keeps its number for the compiled
+    reader, and the block is parsed alone, preceded by as many empty lines. None for
+    any other layout (JSON, flow style, a repeated key)."""
+    found = list(_BLOCK.finditer(text))
+    if len(found) != 1:
+        return None
+    lines = text.split("\n")
+    start = text.count("\n", 0, found[0].start())
+    end = start + 1
+    while end < len(lines) and (not lines[end].strip() or lines[end][0] in " #"):
+        end += 1
+    rest = "\n".join(lines[:start] + [""] * (end - start) + lines[end:])
+    block = "\n" * start + "\n".join(lines[start:end])
+    return rest, block
+
+
 def parse_text(text: str, name: str) -> tuple[_native.Robot, Configs]:
     """A robot file's text (YAML/JSON) → the compiled robot and its configurations."""
     if FIELD not in text:  # the common case: the compiled reader alone, unchanged
         native = _native.Robot.parse(text, name)
         return native, empty(native.name)
+    split = _block(text)
+    if split is not None:  # the zoo's layout: one read of each part, lines kept
+        rest_text, block = split
+        native = _native.Robot.parse(rest_text, name)
+        doc = parse_document(block, name)
+        return native, validate(doc, doc.value.get(FIELD) if isinstance(doc.value, dict) else None, native)
     doc = parse_document(text, name)
     if not isinstance(doc.value, dict) or FIELD not in doc.value:
         native = _native.Robot.parse(text, name)

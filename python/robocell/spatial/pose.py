@@ -18,8 +18,10 @@ fk`` and spatialmath's defaults:
   ``eul("zxz")``: the textbook's (ψ, θ, φ) with R = Rz(ψ)·Rx(θ)·Rz(φ) (§4.3).
 
 At a singular set (pitch = ±π/2, θ = 0 or π) only the sum/difference of the outer
-angles is defined; robocell sets the last one to 0 (spatialmath sets the first one),
-which is the same rotation.
+angles is defined; the first angle (roll, φ) is set to 0, as spatialmath does.
+
+spatialmath's ``SE3 * pose`` gives a Pose; ``SE3 @ pose`` is refused by spatialmath
+itself — convert with ``Pose(se3)`` or ``pose.to_se3()`` there.
 
 Every robocell entry point that takes a 4×4 pose accepts a :class:`Pose` (numpy reads
 one through ``__array__``) and, where batches are taken, a sequence of poses or a
@@ -29,7 +31,6 @@ multi-valued spatialmath ``SE3``; :func:`pose_array` is that one conversion.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
 from typing import Any
 
 import numpy as np
@@ -178,7 +179,7 @@ class Pose:
     @classmethod
     def Trans(cls, x: float | ArrayLike, y: float = 0.0, z: float = 0.0) -> Pose:
         """A pure translation (m): ``Trans(x, y, z)`` or ``Trans([x, y, z])``."""
-        t = _three(x, "Trans") if np.ndim(x) > 0 else _three([x, y, z], "Trans")
+        t = _three(x, "Trans") if np.ndim(x) > 0 else _three([float(x), y, z], "Trans")  # type: ignore[arg-type]
         a = np.eye(4)
         a[:3, 3] = t
         return cls(a)
@@ -358,8 +359,10 @@ def _euler(convention: str) -> str:
     return _EULER[convention]
 
 
-def poses(values: Iterable[Any] | ArrayLike) -> list[Pose]:
+def poses(values: Any) -> list[Pose]:
     """A list of :class:`Pose` from (N, 4, 4) matrices, a multi-valued SE3 or a sequence."""
+    if isinstance(values, Pose):
+        return [values]
     a = pose_array(values if _is_se3(values) or isinstance(values, np.ndarray) else list(values))
     if a.shape == (4, 4):
         a = a[None]
