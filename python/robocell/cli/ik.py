@@ -102,6 +102,7 @@ def run(args: argparse.Namespace) -> int:
             "position_only": a.position_only,
             "solutions": [out_q(robot, q, args) for q in a.solutions],
             "branches": a.branches,
+            "branch_names": a.names,
             "dropped": [{"q": out_q(robot, d.q, args), "joints": d.joints} for d in a.dropped],
         }
         ok = ok or len(a) > 0
@@ -132,8 +133,8 @@ def run(args: argparse.Namespace) -> int:
         if "analytic" in record:
             a = record["analytic"]
             print(f"ikine_a ({a['method']}): {len(a['solutions'])} solutions inside the limits")
-            for b, q in zip(a["branches"], a["solutions"], strict=True):
-                print(f"  branch {b}: {_fmt(q)}")
+            for b, name, q in zip(a["branches"], a["branch_names"], a["solutions"], strict=True):
+                print(f"  branch {b} ({name}): {_fmt(q)}")
             for d in a["dropped"]:
                 print(
                     f"  dropped (joints {', '.join(str(j + 1) for j in d['joints'])} out of limits): "

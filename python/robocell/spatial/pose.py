@@ -18,7 +18,8 @@ fk`` and spatialmath's defaults:
   ``eul("zxz")``: the textbook's (ψ, θ, φ) with R = Rz(ψ)·Rx(θ)·Rz(φ) (§4.3).
 
 At a singular set (pitch = ±π/2, θ = 0 or π) only the sum/difference of the outer
-angles is defined; the first angle (roll, φ) is set to 0, as spatialmath does.
+angles is defined; roll (``rpy``) and φ (``zyz``) are then set to 0, as spatialmath
+does (and φ, the third angle, for the textbook's ``zxz``).
 
 spatialmath's ``SE3 * pose`` gives a Pose; ``SE3 @ pose`` is refused by spatialmath
 itself — convert with ``Pose(se3)`` or ``pose.to_se3()`` there.
@@ -333,8 +334,11 @@ class Pose:
 
     # ---- printing ----------------------------------------------------------------
     def __repr__(self) -> str:
-        t = ", ".join(f"{v:.6g}" for v in self.t)
-        rpy = ", ".join(f"{v:.6g}" for v in self.rpy("deg"))
+        def shown(v: float) -> str:  # round-off below 1e-12 (and -0) printed as 0
+            return f"{(0.0 if abs(v) < 1e-12 else v) + 0.0:.6g}"
+
+        t = ", ".join(shown(v) for v in self.t)
+        rpy = ", ".join(shown(v) for v in self.rpy("deg"))
         return f"Pose(t=[{t}] m, rpy=[{rpy}] deg)"
 
     def __str__(self) -> str:
