@@ -192,6 +192,12 @@ def test_motion_accepts_poses() -> None:
     np.testing.assert_array_equal(motion.ctraj(a, b, 5), motion.ctraj(a.A, b.A, 5))
     line = motion.CartesianPath.line(a, b)
     assert line.length == pytest.approx(float(np.linalg.norm(b.t - a.t)), abs=1e-12)
+    np.testing.assert_array_equal(line.poses([0.05]), motion.CartesianPath.line(a.A, b.A).poses([0.05]))
+    from robocell import ik
+
+    e = Pose.Eul([0.3, 0.5, 0.2])
+    assert ik.zyz(e) == ik.zyz(e.R)
+    np.testing.assert_array_equal(ik.line(a, b, 1.0, 5)[1], ik.line(a.A, b.A, 1.0, 5)[1])
 
 
 def test_base_and_tool_take_a_pose() -> None:

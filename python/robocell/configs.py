@@ -26,6 +26,7 @@ import re
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from types import MappingProxyType
 from typing import Any
 
 import numpy as np
@@ -58,7 +59,7 @@ class Configs(Mapping[str, Array]):
     (rad / m)."""
 
     robot: str
-    si: dict[str, Array]
+    si: Mapping[str, Array]
 
     def __getitem__(self, name: str) -> Array:
         try:
@@ -79,7 +80,7 @@ class Configs(Mapping[str, Array]):
 
 
 def empty(robot: str) -> Configs:
-    return Configs(robot, {})
+    return Configs(robot, MappingProxyType({}))
 
 
 def scales(units: dict[str, str], prismatic: list[bool]) -> Array:
@@ -126,7 +127,7 @@ def validate(doc: Doc, raw: Any, native: _native.Robot, path: str = FIELD) -> Co
         a = np.asarray(q, dtype=np.float64) * scale
         a.setflags(write=False)
         si[name] = a
-    return Configs(native.name, si)
+    return Configs(native.name, MappingProxyType(si))
 
 
 def _relocated(err: ModelError, doc: Doc) -> ModelError:
@@ -213,7 +214,7 @@ def from_dict(description: dict[str, Any], name: str) -> tuple[_native.Robot, Co
 
 def carried(configs: Configs, robot: str) -> Configs:
     """The same configurations on a robot with the same joints (a converted robot)."""
-    return Configs(robot, dict(configs.si))
+    return Configs(robot, configs.si)  # read-only already
 
 
 __all__ = ["Configs", "UnknownConfig", "parse_text", "read_file", "from_dict"]

@@ -98,11 +98,12 @@ def _closed_pipe() -> int:
     """The reader closed stdout: stop quietly. stdout is pointed at the null device so
     the interpreter's last flush at exit cannot raise again (Python docs, "Note on
     SIGPIPE")."""
-    try:
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-    except (OSError, ValueError):
-        pass
+    if sys.stdout is sys.__stdout__:  # the real command, not a caller that replaced stdout
+        try:
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+        except (OSError, ValueError):
+            pass
     return EXIT_CLOSED_PIPE
 
 

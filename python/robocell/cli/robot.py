@@ -1,4 +1,5 @@
-"""``robocell describe``, ``robocell fk`` and ``robocell convert`` (issue 2)."""
+"""``robocell describe``, ``robocell fk`` and ``robocell convert``: the pair table and
+structure (textbook lectures 1–5), forward kinematics, DH convention conversion."""
 
 from __future__ import annotations
 

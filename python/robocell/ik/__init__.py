@@ -1,4 +1,4 @@
-"""Inverse kinematics (spec §6, textbook lecture 8).
+"""Inverse kinematics (textbook lecture 8).
 
 The robot methods (``ikine_LM``, ``ikine_a``, ``ikine``, ``ikine_penalty``, ``track``,
 ``path_deviation``, ``joint_rates``, ``jacobian_inverse``, ``resolved_rate``) come with

@@ -1,4 +1,4 @@
-"""Inverse-kinematics methods of :class:`robocell.Robot` (mixin; spec §6, lecture 8).
+"""Inverse-kinematics methods of :class:`robocell.Robot` (mixin; textbook lecture 8).
 
 Conventions: targets are (4, 4) homogeneous matrices ``world_from_tool`` (the frame the
 robot's ``base`` is given in; base and tool transforms included), joint values in rad

@@ -3,27 +3,37 @@ Lagrange and spline interpolation, central differences, cartesian paths."""
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from numpy.typing import ArrayLike
 
 from robocell import _native
 from robocell.ik.results import Array
+from robocell.spatial.pose import pose_array
 
 
 def _f64(a: ArrayLike) -> Array:
     return np.ascontiguousarray(a, dtype=np.float64)
 
 
-def zyz(R: ArrayLike) -> list[tuple[float, float, float]]:
+def _rotation(R: Any) -> Array:
+    """A rotation (3, 3), or the rotation block of a pose: (4, 4) array, Pose, SE3."""
+    a = pose_array(R)
+    return np.ascontiguousarray(a[:3, :3]) if a.shape == (4, 4) else a
+
+
+def zyz(R: Any) -> list[tuple[float, float, float]]:
     """§8.5 inverse transform of the z-y-z gimbal ``Rz(φ) Ry(θ) Rz(ψ) = R``: every
-    (φ, θ, ψ) in rad — two solutions (φ and φ + π), one at the gimbal lock θ = 0."""
-    return [(a, b, c) for a, b, c in _native.ik_zyz(_f64(R))]
+    (φ, θ, ψ) in rad — two solutions (φ and φ + π), one at the gimbal lock θ = 0.
+    ``R``: a rotation (3, 3) or a pose (4, 4 array, Pose, SE3) whose rotation is used."""
+    return [(a, b, c) for a, b, c in _native.ik_zyz(_rotation(R))]
 
 
-def zxz(R: ArrayLike) -> list[tuple[float, float, float]]:
+def zxz(R: Any) -> list[tuple[float, float, float]]:
     """Every (ψ, θ, φ) in rad with ``Rz(ψ) Rx(θ) Rz(φ) = R`` (precession, nutation,
     proper rotation; two solutions, one at θ = 0)."""
-    return [(a, b, c) for a, b, c in _native.ik_zxz(_f64(R))]
+    return [(a, b, c) for a, b, c in _native.ik_zxz(_rotation(R))]
 
 
 def lagrange(t: ArrayLike, y: ArrayLike, at: ArrayLike) -> Array:
@@ -56,7 +66,7 @@ def line(
     """Poses (samples, 4, 4) on the straight line from pose ``a`` to ``b`` (orientation by
     the shortest rotation) and their times (samples,), s(t) by ``law``
     (``linear`` or ``cosine`` = zero speed at the ends)."""
-    t, p = _native.ik_line(_f64(a), _f64(b), float(duration), int(samples), law)
+    t, p = _native.ik_line(pose_array(a), pose_array(b), float(duration), int(samples), law)
     return np.asarray(t), np.asarray(p)
 
 
@@ -65,5 +75,5 @@ def arc(
 ) -> tuple[Array, Array]:
     """Poses on the circular arc from ``a`` through the point ``via`` (3,) to ``b``."""
     v = [float(x) for x in np.asarray(via, dtype=float).reshape(3)]
-    t, p = _native.ik_arc(_f64(a), v, _f64(b), float(duration), int(samples), law)
+    t, p = _native.ik_arc(pose_array(a), v, pose_array(b), float(duration), int(samples), law)
     return np.asarray(t), np.asarray(p)

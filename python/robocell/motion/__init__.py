@@ -1,4 +1,4 @@
-"""Motion laws and joint-space splines with exact limit checks (SPEC §4, §10).
+"""Motion laws and joint-space splines with exact limit checks (textbook §6.1, §15).
 
 - Point-to-point laws of textbook §6.1: :func:`trapezoidal` (rectangular
   acceleration), :func:`sinusoidal`, :func:`poly414`, any of them with
@@ -599,19 +599,17 @@ class CartesianPath:
 
     @classmethod
     def line(cls, start: ArrayLike, end: ArrayLike) -> CartesianPath:
-        """Straight segment between two 4×4 poses."""
-        return cls(
-            _native.MotionCartesianPath.line(np.asarray(start, dtype=float), np.asarray(end, dtype=float))
-        )
+        """Straight segment between two 4×4 poses (arrays, :class:`robocell.Pose` or SE3)."""
+        from robocell.spatial.pose import pose_array
+
+        return cls(_native.MotionCartesianPath.line(pose_array(start), pose_array(end)))
 
     @classmethod
     def arc(cls, start: ArrayLike, via: ArrayLike, end: ArrayLike) -> CartesianPath:
         """Circular arc from pose ``start`` through point ``via`` (3,) to pose ``end``."""
-        return cls(
-            _native.MotionCartesianPath.arc(
-                np.asarray(start, dtype=float), _vec(via, "via", 3), np.asarray(end, dtype=float)
-            )
-        )
+        from robocell.spatial.pose import pose_array
+
+        return cls(_native.MotionCartesianPath.arc(pose_array(start), _vec(via, "via", 3), pose_array(end)))
 
     @property
     def length(self) -> float:
