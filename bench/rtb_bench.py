@@ -1,7 +1,7 @@
 """What the Robotics Toolbox habits cost (docs/rtb.md): loading a robot file with a
 ``configs:`` field (the located reader runs once more in Python) against the same file
 without it, ``fkine_pose`` against ``fkine``, Pose composition against a numpy product,
-and ``jtraj`` / ``ctraj`` at 1,000 samples. Median of repeated runs, µs.
+and ``jtraj`` / ``ctraj`` at 1,000 samples. Median of 7 runs of the mean of many calls, µs.
 
 Run: ``python bench/rtb_bench.py`` from the repository root.
 """
@@ -18,13 +18,15 @@ import numpy as np
 from robocell import Pose, Robot, models, motion
 
 
-def median_us(fn: Callable[[], object], repeat: int = 200) -> float:
+def median_us(fn: Callable[[], object], repeat: int = 7, number: int = 200) -> float:
+    """Median over ``repeat`` runs of the mean time of ``number`` calls, µs."""
     fn()
     runs = []
     for _ in range(repeat):
         t = time.perf_counter()
-        fn()
-        runs.append(time.perf_counter() - t)
+        for _ in range(number):
+            fn()
+        runs.append((time.perf_counter() - t) / number)
     return statistics.median(runs) * 1e6
 
 
@@ -39,12 +41,12 @@ def main() -> None:
         print(f"Robot.load puma560 without configs: {median_us(lambda: Robot.load(plain)):8.1f} µs")
     puma = Robot.load("puma560")
     q = puma.configs["qn"]
-    print(f"fkine (array):                      {median_us(lambda: puma.fkine(q), 2000):8.2f} µs")
-    print(f"fkine_pose (Pose):                  {median_us(lambda: puma.fkine_pose(q), 2000):8.2f} µs")
+    print(f"fkine (array):                      {median_us(lambda: puma.fkine(q), number=2000):8.2f} µs")
+    print(f"fkine_pose (Pose):                  {median_us(lambda: puma.fkine_pose(q), number=2000):8.2f} µs")
     a, b = Pose.RPY([0.1, 0.2, 0.3], t=[1, 2, 3]), Pose.Rz(0.4)
     A, B = a.A, b.A
-    print(f"Pose @ Pose:                        {median_us(lambda: a @ b, 2000):8.2f} µs")
-    print(f"ndarray @ ndarray:                  {median_us(lambda: A @ B, 2000):8.2f} µs")
+    print(f"Pose @ Pose:                        {median_us(lambda: a @ b, number=2000):8.2f} µs")
+    print(f"ndarray @ ndarray:                  {median_us(lambda: A @ B, number=2000):8.2f} µs")
     target = puma.fkine_pose(q)
     assert isinstance(target, Pose)
     print(f"ikine_LM(Pose):                     {median_us(lambda: puma.ikine_LM(target)):8.1f} µs")

@@ -300,7 +300,11 @@ class Robot(IKMethods, DynamicsMethods):
     def fkine_pose(self, q: ArrayLike) -> Pose | list[Pose]:
         """world_from_tool as a :class:`robocell.Pose` for q (n,), a list of them for Q
         (N, n). :meth:`fkine` stays the array form (one (N, 4, 4) block for batches)."""
-        T = self.fkine(q)
+        a = np.ascontiguousarray(q, dtype=np.float64)
+        if a.ndim not in (1, 2):
+            raise InputError(f"q must have shape ({self.n},) or (N, {self.n}), got {a.shape}")
+        # the compiled calls directly: this method is already behind the boundary guard
+        T = self._native.fkine(a) if a.ndim == 1 else self._native.fkine_batch(a)
         if T.ndim == 2:
             return Pose._trusted(T)
         return [Pose._trusted(m) for m in T]
