@@ -24,6 +24,8 @@ source: >-
 convention: standard
 units: {length: m, angle: deg}
 gravity: [0, 0, -9.81]
+# No named configurations: RTB Stanford's qz and qr (all zeros) put the prismatic joint 3
+# at 0 m, outside its stroke [0.3048, 1.27] m.
 joints:
   - name: q1
     theta: q
