@@ -244,3 +244,19 @@ def test_se3_round_trip_and_acceptance() -> None:
     many = sm.SE3([sm.SE3(T, check=False), sm.SE3(T, check=False)])
     assert pose_array(many).shape == (2, 4, 4)
     assert len(puma.ikine_LM(many)) == 2
+
+
+def test_npod_takes_an_se3_pose_like_its_platform_pose() -> None:
+    from robocell.parallel import NPod
+    from robocell.parallel import Pose as PlatformPose
+
+    from tests.conftest import ROOT
+
+    pod = NPod.load(ROOT / "examples/platforms/hexapod.yaml")
+    home = pod.home
+    moved = Pose.Rt(home.rotation, home.position) @ Pose.RPY([0.02, -0.03, 0.05], t=[0.01, -0.02, 0.015])
+    platform = PlatformPose(moved.t.copy(), moved.R.copy())
+    np.testing.assert_array_equal(pod.ik(moved).lengths, pod.ik(platform).lengths)
+    np.testing.assert_array_equal(pod.cone_angles(moved), pod.cone_angles(platform))
+    batch = pod.ik([moved, moved])
+    np.testing.assert_array_equal(np.asarray(batch.lengths)[1], pod.ik(platform).lengths)

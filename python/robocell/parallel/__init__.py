@@ -147,7 +147,23 @@ class Pose:
         )
 
 
+def _se3_rows(value: Any) -> NDArray[np.float64] | None:
+    """``matrix``-form rows (N, 12) of SE(3) values — :class:`robocell.Pose`, a spatialmath
+    ``SE3`` or a list of them — or None for anything else (rows, a platform Pose)."""
+    from robocell.spatial.pose import Pose as SE3Pose
+    from robocell.spatial.pose import _is_se3, pose_array
+
+    items = value if isinstance(value, list) and value else [value]
+    if not all(isinstance(v, SE3Pose) or _is_se3(v) for v in items):
+        return None
+    a = pose_array(value).reshape(-1, 4, 4)
+    return np.ascontiguousarray(np.concatenate([a[:, :3, 3], a[:, :3, :3].reshape(-1, 9)], axis=1))
+
+
 def _pose(pose: Pose | ArrayLike, orientation: str) -> Pose:
+    rows = _se3_rows(pose)
+    if rows is not None and rows.shape[0] == 1:  # an SE(3) value: position and rotation
+        return Pose(rows[0, :3].copy(), rows[0, 3:].reshape(3, 3).copy())
     if isinstance(pose, Pose):
         return Pose(_f64(pose.position, "position"), _f64(pose.rotation, "rotation"))
     return Pose.from_row(pose, orientation)
@@ -578,12 +594,16 @@ class NPod:
 
     # -- inverse problem --------------------------------------------------------------
     def ik(self, poses: ArrayLike | Pose, orientation: str = "axis_angles", strict: bool = True) -> IKResult:
-        """Leg lengths of one pose (row ``(w,)`` or :class:`Pose`) or a batch ``(N, w)`` of rows
+        """Leg lengths of one pose (row ``(w,)``, :class:`Pose`, or an SE(3) value: a
+        :class:`robocell.Pose` / spatialmath ``SE3``, or a list of them) or a batch ``(N, w)`` of rows
         ``[x, y, z, orientation...]`` (m, rad) in the given form (w = 6, 7 for quaternion, 12
         for matrix). Batches run in parallel in Rust. With ``strict`` an
         :class:`~robocell.errors.InputError` names the first pose without solution; otherwise
         such poses get NaN lengths and a non-zero ``status``."""
-        if isinstance(poses, Pose):
+        se3 = _se3_rows(poses)
+        if se3 is not None:  # robocell.Pose / SE3 (one or a list)
+            rows, form, single = se3, "matrix", not isinstance(poses, list)
+        elif isinstance(poses, Pose):
             rows = poses.row()[None, :]
             form, single = "matrix", True
         else:
