@@ -1,4 +1,4 @@
-"""``robocell ik``: inverse kinematics of one pose (issue 3)."""
+"""``robocell ik``: inverse kinematics of one pose (textbook lecture 8)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from robocell import _native
-from robocell.cli._common import joint_values, parse_floats, print_json
+from robocell.cli._common import joint_values, parse_floats, print_json, warn_out_of_reach, warn_unit_slip
 from robocell.errors import InputError
 
 ROBOT_HELP = "robot file (.yaml/.json/.urdf) or zoo name (e.g. puma560)"
@@ -75,9 +75,12 @@ def run(args: argparse.Namespace) -> int:
 
     robot = Robot.load(args.robot)
     T = pose_matrix(args)
+    warn_out_of_reach(robot, T, args.mm)
     q0 = None
     if args.q0 is not None:
-        q0 = joint_values(robot, parse_floats(args.q0, "--q0"), args.deg, args.mm, "--q0")
+        values = parse_floats(args.q0, "--q0")
+        warn_unit_slip(robot, values, args.deg, args.mm, "--q0")
+        q0 = joint_values(robot, values, args.deg, args.mm, "--q0")
     record: dict[str, Any] = {"robot": robot.name, "target": T.tolist()}
     ok = False
     if args.method in ("lm", "all"):
@@ -99,6 +102,7 @@ def run(args: argparse.Namespace) -> int:
             "position_only": a.position_only,
             "solutions": [out_q(robot, q, args) for q in a.solutions],
             "branches": a.branches,
+            "branch_names": a.names,
             "dropped": [{"q": out_q(robot, d.q, args), "joints": d.joints} for d in a.dropped],
         }
         ok = ok or len(a) > 0
@@ -129,8 +133,8 @@ def run(args: argparse.Namespace) -> int:
         if "analytic" in record:
             a = record["analytic"]
             print(f"ikine_a ({a['method']}): {len(a['solutions'])} solutions inside the limits")
-            for b, q in zip(a["branches"], a["solutions"], strict=True):
-                print(f"  branch {b}: {_fmt(q)}")
+            for b, name, q in zip(a["branches"], a["branch_names"], a["solutions"], strict=True):
+                print(f"  branch {b} ({name}): {_fmt(q)}")
             for d in a["dropped"]:
                 print(
                     f"  dropped (joints {', '.join(str(j + 1) for j in d['joints'])} out of limits): "

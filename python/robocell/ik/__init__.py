@@ -1,4 +1,4 @@
-"""Inverse kinematics (spec §6, textbook lecture 8).
+"""Inverse kinematics (textbook lecture 8).
 
 The robot methods (``ikine_LM``, ``ikine_a``, ``ikine``, ``ikine_penalty``, ``track``,
 ``path_deviation``, ``joint_rates``, ``jacobian_inverse``, ``resolved_rate``) come with
@@ -7,6 +7,7 @@ functions here need no robot.
 """
 
 from robocell.ik.api import IKMethods
+from robocell.ik.branches import branch_bits, branch_name
 from robocell.ik.functions import (
     arc,
     central_differences,
@@ -43,6 +44,8 @@ __all__ = [
     "Rates",
     "Track",
     "arc",
+    "branch_bits",
+    "branch_name",
     "central_differences",
     "lagrange",
     "lagrange_polynomial",
