@@ -13,7 +13,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from robocell import models
 from robocell.errors import ModelError
-from robocell.urdf import _joint_rows, _motion, export_urdf, load_urdf, urdf_to_dict
+from robocell.urdf import export_urdf, load_urdf, urdf_to_dict
+from robocell.urdf.export import _joint_rows, _motion
 
 BAD = Path(__file__).parent / "bad" / "robot"
 ZOO = models.names()
@@ -250,7 +251,6 @@ def test_bad_corpus(row: dict[str, str]) -> None:
     [
         (('<axis xyz="0 0 2"/>', '<axis xyz="0 0 0"/>'), 38, "non-zero vector"),
         (('lower="0" upper="0.4"', 'lower="0.5" upper="0.4"'), 39, "lower 0.5 > upper 0.4"),
-        (('type="prismatic"', 'type="planar"'), 35, "unsupported joint type `planar`"),
         (('type="prismatic"', 'type="screw"'), 35, "valid types are revolute, continuous, prismatic, fixed"),
         (('<mass value="2"/>', '<mass value="-2"/>'), 8, "mass must be ≥ 0 kg"),
         (('xyz="0.1 0 0" rpy="1.57', 'xyz="0.1 0" rpy="1.57'), 37, "must be 3 finite numbers"),
@@ -258,13 +258,14 @@ def test_bad_corpus(row: dict[str, str]) -> None:
         (('<link name="tcp"/>', '<link name="tcp"/><link name="stray"/>'), 2, "all have no parent joint"),
         (('<link name="l2"/>', '<link name="l2"/><xacro:include filename="x"/>'), 19, "expand it first"),
         (('<axis xyz="0 0 2"/>', '<axis xyz="0 0 2"/><mimic joint="j1"/>'), 38, "coupled (mimic) joints"),
+        (('<axis xyz="0 0 2"/>', '<axis xyz="0 0 2"/><mimic joint="j1"/>'), 38, "tip=`l1_flange`"),
         (
             (
                 '<inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02"',
-                '<inertia ixx="0.01" ixy="0" ixz="0" iyy="0.5"',
+                '<inertia ixx="0.01" ixy="0" ixz="0" iyy="-0.5"',
             ),
-            25,
-            "inertia",
+            6,
+            "link `l1`: the inertia has a negative principal moment: principal moments -0.5, 0.01, 0.03",
         ),
     ],
 )

@@ -16,7 +16,9 @@ from robocell.errors import (
     InputError,
     LimitError,
     ModelError,
+    ModelWarning,
     RobocellError,
+    RobocellWarning,
 )
 from robocell.robot import Robot
 
@@ -47,6 +49,8 @@ __all__ = [
     "ArgumentTypeError",
     "ConvergenceError",
     "LimitError",
+    "RobocellWarning",
+    "ModelWarning",
 ]
 
 from robocell._boundary import guard  # noqa: E402

@@ -49,4 +49,23 @@ class LimitError(RobocellError, RuntimeError):
     """A user-set bound (states, iterations, time) stopped the work."""
 
 
-__all__ = ["RobocellError", "ModelError", "InputError", "ArgumentTypeError", "ConvergenceError", "LimitError"]
+class RobocellWarning(UserWarning):
+    """Root of every robocell warning: something was accepted that a user should know."""
+
+
+class ModelWarning(RobocellWarning):
+    """A description loaded with a caveat: data a strict check refuses (an inertia no
+    rigid body has), or parts of a URDF dropped or held fixed. The message is the note,
+    located like an error (``file:line:col: at `path`: …``)."""
+
+
+__all__ = [
+    "RobocellWarning",
+    "ModelWarning",
+    "RobocellError",
+    "ModelError",
+    "InputError",
+    "ArgumentTypeError",
+    "ConvergenceError",
+    "LimitError",
+]

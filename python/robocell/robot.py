@@ -14,6 +14,8 @@ Capabilities beyond kinematics come as mixins: inverse kinematics
 from __future__ import annotations
 
 import json
+import warnings
+from collections.abc import Sequence
 from os import PathLike
 from pathlib import Path
 from typing import Any
@@ -23,12 +25,15 @@ from numpy.typing import ArrayLike, NDArray
 
 from robocell import _native
 from robocell.dynamics.api import DynamicsMethods
-from robocell.errors import InputError
+from robocell.errors import InputError, ModelWarning
 from robocell.ik.api import IKMethods
 
 Array = NDArray[np.float64]
 
 ANGLE_CONVENTIONS = ("zxz", "zyz", "rpy")
+INERTIA_CHECKS = ("warn", "strict")
+#: File name endings read as URDF (``.xacro`` is expanded by the ``xacro`` package first).
+URDF_SUFFIXES = (".urdf", ".xacro")
 
 
 def _vector(q: ArrayLike, n: int, what: str = "q") -> Array:
@@ -45,35 +50,80 @@ class Robot(IKMethods, DynamicsMethods):
     :meth:`robocell.models.load`.
     """
 
-    __slots__ = ("_native",)
+    __slots__ = ("_native", "_notes")
 
-    def __init__(self, native: _native.Robot) -> None:
+    def __init__(self, native: _native.Robot, notes: Sequence[str] | None = None) -> None:
         self._native = native
+        self._notes = tuple(native.notes if notes is None else notes)
 
     # ---- construction -------------------------------------------------------------
     @classmethod
-    def load(cls, path: str | PathLike[str]) -> Robot:
-        """Load a robot file (.yaml, .yml, .json, .urdf) or a zoo robot by name."""
+    def load(
+        cls,
+        path: str | PathLike[str],
+        tip: str | None = None,
+        base: str | None = None,
+        inertia_check: str | None = None,
+    ) -> Robot:
+        """Load a robot file (.yaml, .yml, .json), a URDF (.urdf, .xacro) or a zoo robot by name.
+
+        ``tip``/``base`` (URDF only): the links the chain runs between (default: from the
+        root along the longest actuated chain; docs/robot-file.md). ``inertia_check``:
+        ``"warn"`` loads link inertias that break the triangle inequality of principal
+        moments with a :class:`~robocell.errors.ModelWarning`, ``"strict"`` refuses them;
+        default: the file's ``inertia_check`` (default ``warn``). Every warning is also in
+        :attr:`notes`.
+        """
+        _check_inertia_check(inertia_check)
         p = Path(path)
         if not p.suffix and not p.exists():
             from robocell import models
 
             p = models.path(str(path))
-        if p.suffix.lower() == ".urdf":
+        if p.name.lower().endswith(URDF_SUFFIXES):
             from robocell.urdf import load_urdf
 
-            return load_urdf(p)
-        return cls(_native.Robot.load(str(p)))
+            return load_urdf(p, tip=tip, base=base, inertia_check=inertia_check)
+        if tip is not None or base is not None:
+            raise InputError(
+                f"tip=/base= choose the chain of a URDF (.urdf, .xacro); `{p.name}` is a robot file "
+                "whose table is already one chain"
+            )
+        return cls._announced(_native.Robot.load(str(p), inertia_check))
 
     @classmethod
-    def from_dict(cls, description: dict[str, Any], name: str = "<dict>") -> Robot:
-        """Build from a dict with the robot-file schema (see docs/robot-file.md)."""
-        return cls(_native.Robot.parse(json.dumps(description), name))
+    def from_dict(
+        cls, description: dict[str, Any], name: str = "<dict>", inertia_check: str | None = None
+    ) -> Robot:
+        """Build from a dict with the robot-file schema (see docs/robot-file.md);
+        ``inertia_check`` as in :meth:`load`."""
+        _check_inertia_check(inertia_check)
+        return cls._announced(_native.Robot.parse(json.dumps(description), name, inertia_check))
 
     @classmethod
-    def from_text(cls, text: str, name: str = "<text>") -> Robot:
-        """Build from robot-file YAML or JSON text."""
-        return cls(_native.Robot.parse(text, name))
+    def from_text(cls, text: str, name: str = "<text>", inertia_check: str | None = None) -> Robot:
+        """Build from robot-file YAML or JSON text; ``inertia_check`` as in :meth:`load`."""
+        _check_inertia_check(inertia_check)
+        return cls._announced(_native.Robot.parse(text, name, inertia_check))
+
+    @classmethod
+    def _announced(cls, native: _native.Robot) -> Robot:
+        for note in native.notes:
+            warnings.warn(ModelWarning(note), stacklevel=4)
+        return cls(native)
+
+    def _derived(self, description: dict[str, Any], name: str) -> Robot:
+        """A robot made from this one's description (placed in a cell …): same notes,
+        not announced again."""
+        return Robot(_native.Robot.parse(json.dumps(description), name), self._notes)
+
+    @property
+    def notes(self) -> list[str]:
+        """What loading accepted but a user should know, one located line each: link
+        inertias that break the triangle inequality (``inertia_check: warn``), URDF joints
+        held at q = 0 and links lumped or dropped, where the default URDF chain stopped.
+        Each was issued as a :class:`~robocell.errors.ModelWarning` when the robot loaded."""
+        return list(self._notes)
 
     def to_dict(self) -> dict[str, Any]:
         """The description in file units; ``Robot.from_dict(r.to_dict())`` is the same robot."""
@@ -85,7 +135,7 @@ class Robot(IKMethods, DynamicsMethods):
 
         FK of the tool is identical; the link frames differ (see docs/robot-file.md).
         """
-        return Robot(_native.Robot.parse(self._native.convert(to), f"{self.name} ({to})"))
+        return Robot(_native.Robot.parse(self._native.convert(to), f"{self.name} ({to})"), self._notes)
 
     # ---- properties ---------------------------------------------------------------
     @property
@@ -282,6 +332,11 @@ class Robot(IKMethods, DynamicsMethods):
         if urdf is not None and not Path(urdf).is_file():
             raise InputError(f"urdf: no file `{str(urdf)[:80]}` (the URDF this robot was loaded from)")
         return ViewDisplay(robot_scene(self, None if q is None else _vector(q, self.n), urdf=urdf))
+
+
+def _check_inertia_check(value: str | None) -> None:
+    if value is not None and value not in INERTIA_CHECKS:
+        raise InputError(f'inertia_check="{value}" is not one of "warn", "strict"')
 
 
 __all__ = ["Robot"]

@@ -9,7 +9,7 @@ use numpy::{
 use pyo3::prelude::*;
 use robocell_core::kinematics as kin;
 use robocell_core::model::convert::convert;
-use robocell_core::model::{Convention, JointKind, RobotDescription};
+use robocell_core::model::{Convention, InertiaCheck, JointKind, RobotDescription};
 use robocell_core::spatial::{direction_angles, EulerConvention, Pose};
 use robocell_core::{structure, Robot};
 use robocell_doc::Document;
@@ -120,12 +120,28 @@ impl PyRobot {
     }
 }
 
+/// `"warn"` / `"strict"` as the core's [`InertiaCheck`]; anything else is an input error.
+fn inertia_check_of(v: Option<&str>) -> PyResult<Option<InertiaCheck>> {
+    match v {
+        None => Ok(None),
+        Some("warn") => Ok(Some(InertiaCheck::Warn)),
+        Some("strict") => Ok(Some(InertiaCheck::Strict)),
+        Some(other) => Err(errors::input(format!(
+            "inertia_check=\"{other}\" is not one of \"warn\", \"strict\""
+        ))),
+    }
+}
+
 #[pymethods]
 impl PyRobot {
-    /// Load a robot file (.yaml/.yml/.json).
+    /// Load a robot file (.yaml/.yml/.json); `inertia_check` ("warn"/"strict"), when
+    /// given, replaces the file's own setting.
     #[staticmethod]
-    fn load(path: &str) -> PyResult<Self> {
-        let robot = Robot::load(std::path::Path::new(path)).map_err(errors::core)?;
+    #[pyo3(signature = (path, inertia_check=None))]
+    fn load(path: &str, inertia_check: Option<&str>) -> PyResult<Self> {
+        let check = inertia_check_of(inertia_check)?;
+        let doc = Document::read(std::path::Path::new(path)).map_err(|e| errors::doc_error(&e))?;
+        let robot = Robot::from_document_checked(&doc, check).map_err(errors::core)?;
         Ok(PyRobot {
             inner: Arc::new(robot),
         })
@@ -133,8 +149,11 @@ impl PyRobot {
 
     /// Parse robot YAML/JSON text; `file` names it in error messages.
     #[staticmethod]
-    fn parse(text: &str, file: &str) -> PyResult<Self> {
-        let robot = Robot::parse(text, file).map_err(errors::core)?;
+    #[pyo3(signature = (text, file, inertia_check=None))]
+    fn parse(text: &str, file: &str, inertia_check: Option<&str>) -> PyResult<Self> {
+        let check = inertia_check_of(inertia_check)?;
+        let doc = Document::parse(text, file).map_err(|e| errors::doc_error(&e))?;
+        let robot = Robot::from_document_checked(&doc, check).map_err(errors::core)?;
         Ok(PyRobot {
             inner: Arc::new(robot),
         })
@@ -183,6 +202,12 @@ impl PyRobot {
             Convention::Modified => "modified",
             Convention::General => "general",
         }
+    }
+    /// What loading accepted but a user should know, one located line each (link
+    /// inertias that break the triangle inequality under `inertia_check: warn`).
+    #[getter]
+    fn notes(&self) -> Vec<String> {
+        self.inner.notes.clone()
     }
     #[getter]
     fn scheme(&self) -> String {

@@ -142,7 +142,7 @@ def cell_robot(lc: LoadedCell) -> Robot:
     base = frame_pose(spec.base, lc.cell.units) @ robot.base
     tool = robot.tool @ (frame_pose(spec.tool, lc.cell.units) if spec.tool else np.eye(4))
     d["base"], d["tool"] = as_matrix(base), as_matrix(tool)
-    return Robot.from_dict(d, name=f"{robot.name} in {lc.cell.name}")
+    return robot._derived(d, name=f"{robot.name} in {lc.cell.name}")
 
 
 def drive_limits(lc: LoadedCell, robot: Robot) -> tuple[Array, Array, Array, list[str], list[str]]:

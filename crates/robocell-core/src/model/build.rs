@@ -6,8 +6,10 @@ use robocell_doc::Document;
 use std::path::Path;
 
 use super::chain::{DhRow, Friction, Inertial, Joint, JointKind, Motor, Robot, Step};
-use super::description::{Convention, JointRow, JointType, RobotDescription, TransformDescription};
-use super::inertia::{check_physical, parse_inertia};
+use super::description::{
+    Convention, InertiaCheck, JointRow, JointType, RobotDescription, TransformDescription,
+};
+use super::inertia::{check_physical, parse_inertia, InertiaProblem};
 use crate::error::CoreError;
 use crate::spatial::Pose;
 
@@ -25,7 +27,19 @@ impl Robot {
 
     /// Build from a parsed document.
     pub fn from_document(doc: &Document) -> Result<Robot, CoreError> {
-        let desc: RobotDescription = doc.deserialize()?;
+        Robot::from_document_checked(doc, None)
+    }
+
+    /// Build from a parsed document, with `inertia_check` (when given) replacing the
+    /// file's own setting.
+    pub fn from_document_checked(
+        doc: &Document,
+        inertia_check: Option<InertiaCheck>,
+    ) -> Result<Robot, CoreError> {
+        let mut desc: RobotDescription = doc.deserialize()?;
+        if let Some(check) = inertia_check {
+            desc.inertia_check = check;
+        }
         robot_from_description(desc, doc)
     }
 
@@ -50,6 +64,7 @@ pub fn robot_from_description(desc: RobotDescription, doc: &Document) -> Result<
     let lu = desc.units.length.to_si();
     let au = desc.units.angle.to_si();
     let mut joints = Vec::with_capacity(desc.joints.len());
+    let mut notes = Vec::new();
     for (i, row) in desc.joints.iter().enumerate() {
         let path = format!("joints[{i}]");
         let mut joint = match desc.convention {
@@ -71,7 +86,7 @@ pub fn robot_from_description(desc: RobotDescription, doc: &Document) -> Result<
         joint.acceleration_limit =
             positive(row.acceleration_limit, doc, &path, "acceleration_limit")?.map(|v| v * unit);
         joint.effort_limit = positive(row.effort_limit, doc, &path, "effort_limit")?;
-        joint.inertial = inertial(row, lu, doc, &path)?;
+        joint.inertial = inertial(row, lu, doc, &path, desc.inertia_check, &mut notes)?;
         joint.motor = motor(row, doc, &path)?;
         joint.friction = friction(row, doc, &path)?;
         check_reach(&joint, doc, &path)?;
@@ -88,6 +103,7 @@ pub fn robot_from_description(desc: RobotDescription, doc: &Document) -> Result<
         base,
         tool,
         gravity: Vector3::from(desc.gravity),
+        notes,
         file: desc,
     })
 }
@@ -362,7 +378,16 @@ fn positive(
     }
 }
 
-fn inertial(row: &JointRow, lu: f64, doc: &Document, path: &str) -> Result<Inertial, CoreError> {
+/// The link's mass properties in SI. An inertia that breaks the triangle inequality is an
+/// error under `inertia_check: strict`, else a located note pushed on `notes`.
+fn inertial(
+    row: &JointRow,
+    lu: f64,
+    doc: &Document,
+    path: &str,
+    check: InertiaCheck,
+    notes: &mut Vec<String>,
+) -> Result<Inertial, CoreError> {
     let Some(link) = &row.link else {
         return Ok(Inertial::default());
     };
@@ -379,7 +404,26 @@ fn inertial(row: &JointRow, lu: f64, doc: &Document, path: &str) -> Result<Inert
         Some(v) => parse_inertia(v).map_err(|m| doc.error_at(&ip, m))?,
         None => Matrix3::zeros(),
     };
-    check_physical(&inertia).map_err(|m| doc.error_at(&ip, m))?;
+    match check_physical(&inertia) {
+        Ok(()) => {}
+        Err(InertiaProblem::Negative(m)) => return Err(doc.error_at(&ip, m).into()),
+        Err(InertiaProblem::Triangle(m)) => match check {
+            InertiaCheck::Strict => {
+                return Err(doc
+                    .error_at(&ip, format!("{m}; `inertia_check: strict` refuses it"))
+                    .into())
+            }
+            InertiaCheck::Warn => notes.push(
+                doc.error_at(
+                    &ip,
+                    format!(
+                        "{m}; loaded anyway (Pinocchio and RTB accept such data;                          `inertia_check: strict` refuses it)"
+                    ),
+                )
+                .to_string(),
+            ),
+        },
+    }
     Ok(Inertial {
         mass: link.mass,
         com: Vector3::from(link.com) * lu,

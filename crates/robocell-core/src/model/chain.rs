@@ -239,6 +239,9 @@ pub struct Robot {
     pub tool: Pose,
     /// Gravitational acceleration in the base frame, m/s².
     pub gravity: Vector3<f64>,
+    /// What loading accepted but a user should know (each a located, one-line message):
+    /// link inertias that break the triangle inequality under `inertia_check: warn`.
+    pub notes: Vec<String>,
     /// The description the model was built from (for round trips and reports).
     pub file: RobotDescription,
 }

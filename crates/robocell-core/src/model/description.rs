@@ -221,6 +221,24 @@ pub struct TransformDescription {
     pub matrix: Option<[[f64; 4]; 4]>,
 }
 
+/// What loading does with link inertias that break the triangle inequality of principal
+/// moments (I1 + I2 ≥ I3), which no rigid body does but published data often does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum InertiaCheck {
+    /// Load the robot and note each such link (a warning in Python).
+    #[default]
+    Warn,
+    /// Refuse the robot, naming the link and its principal moments.
+    Strict,
+}
+
+impl InertiaCheck {
+    fn is_default(&self) -> bool {
+        *self == InertiaCheck::Warn
+    }
+}
+
 fn default_gravity() -> [f64; 3] {
     [0.0, 0.0, -9.81]
 }
@@ -250,6 +268,11 @@ pub struct RobotDescription {
     /// Last link frame → tool (gripper centre) frame.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tool: Option<TransformDescription>,
+    /// `warn` (default): a link inertia that breaks the triangle inequality of principal
+    /// moments loads with a note; `strict`: it is an error. A negative principal moment is
+    /// always an error.
+    #[serde(default, skip_serializing_if = "InertiaCheck::is_default")]
+    pub inertia_check: InertiaCheck,
     /// One row per kinematic pair, base to gripper.
     pub joints: Vec<JointRow>,
 }

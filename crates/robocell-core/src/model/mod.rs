@@ -15,4 +15,4 @@ pub mod units;
 
 pub use build::robot_from_description;
 pub use chain::{Friction, Inertial, Joint, JointKind, Motor, Robot, Step};
-pub use description::{Convention, RobotDescription};
+pub use description::{Convention, InertiaCheck, RobotDescription};

@@ -1,19 +1,20 @@
 <?xml version="1.0"?>
-<!-- Unsupported joint type: "floating" (6-DOF) cannot be a row of a serial chain. -->
+<!-- A floating root: the arm's base moves freely in the world (a 6-DOF joint), so the
+     chain from the root is not a fixed-base serial chain. -->
 <robot name="floating">
+  <link name="world"/>
   <link name="base"/>
   <link name="link1"/>
-  <link name="link2"/>
+  <joint name="free" type="floating">
+    <parent link="world"/>
+    <child link="base"/>
+    <origin xyz="0 0 0.5" rpy="0 0 0"/>
+  </joint>
   <joint name="j1" type="revolute">
     <parent link="base"/>
     <child link="link1"/>
     <origin xyz="0 0 0.3" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-3" upper="3" effort="50" velocity="2"/>
-  </joint>
-  <joint name="j2" type="floating">
-    <parent link="link1"/>
-    <child link="link2"/>
-    <origin xyz="0.4 0 0" rpy="0 0 0"/>
   </joint>
 </robot>

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Not a serial chain: link "base" has two child joints (a branching tree). -->
+<!-- Two equally long arms on link "base" and no tip= to say which one is meant. -->
 <robot name="branching">
   <link name="base"/>
   <link name="arm_a"/>
