@@ -44,6 +44,9 @@ class Imported:
     elements: list[Element]
     notes: list[str] = field(default_factory=list)
     inertia_notes: list[str] = field(default_factory=list)
+    #: Per URDF link of the chain's tree: the robot frame k (0 … n) it moves with and its
+    #: pose in that frame, joints off the chain held at q = 0 (for drawing its visuals).
+    link_frames: dict[str, tuple[int, Array]] = field(default_factory=dict)
 
 
 def _limits(file: str, j: Joint) -> dict[str, Any]:
@@ -104,6 +107,8 @@ class _Bodies:
         self.inertia_notes: list[str] = []
         #: chain link → the movable joints held at q = 0 in the subtrees hanging off it
         self.held: dict[str, list[Joint]] = {}
+        #: link → (robot frame, pose in that frame) of every link read
+        self.frames: dict[str, tuple[int, Array]] = {}
 
     def link(self, name: str) -> Inertial:
         body, note = read_inertial(self.tree.file, self.tree.links[name], self.check)
@@ -111,10 +116,11 @@ class _Bodies:
             self.inertia_notes.append(note)
         return body
 
-    def rigid(self, name: str) -> Inertial:
+    def rigid(self, name: str, frame: int, pose: Array) -> Inertial:
         """Link ``name`` of the chain and every subtree hanging off it (joints held at
-        q = 0), in ``name``'s frame."""
+        q = 0), in ``name``'s frame; ``name`` sits at ``pose`` in robot frame ``frame``."""
         body = self.link(name)
+        self.frames[name] = (frame, pose)
         for side in self.tree.children.get(name, []):
             if side.name in self.on_chain:
                 continue
@@ -123,6 +129,7 @@ class _Bodies:
                     t = side.origin @ t
                 if j.kind != "fixed":
                     self.held.setdefault(name, []).append(j)
+                self.frames[j.child] = (frame, pose @ t)
                 body = body.plus(self.link(j.child).moved(t))
         return body
 
@@ -176,7 +183,7 @@ def _rows(
             pending = pending @ j.origin
             moving[j.child] = len(rows)
             if rows:
-                body = body.plus(bodies.rigid(j.child).moved(pending))
+                body = body.plus(bodies.rigid(j.child, len(rows), pending).moved(pending))
             continue
         if not rows:
             base, pending = above @ pending, np.eye(4)
@@ -198,7 +205,7 @@ def _rows(
         elements.append(j.el)
         pending = np.eye(4)
         moving[j.child] = len(rows)
-        body = bodies.rigid(j.child)
+        body = bodies.rigid(j.child, len(rows), np.eye(4))
     rows[-1]["link"] = _link_dict(body)
     assert base is not None  # choose_chain refuses a chain without a movable joint
     return rows, elements, base, pending, moving
@@ -248,4 +255,15 @@ def import_urdf(
         xyz, rpy = xyz_rpy(tool_pose)
         d["tool"] = {"xyz": xyz, "rpy": rpy}
     notes = [f"{file}: {n}" for n in chain.notes] + _held_notes(tree, chain, bodies, moving)
-    return Imported(d, elements, notes, bodies.inertia_notes)
+    return Imported(d, elements, notes, bodies.inertia_notes, _link_frames(tree, chain, bodies, base_pose))
+
+
+def _link_frames(tree: Tree, chain: Chain, bodies: _Bodies, base: Array) -> dict[str, tuple[int, Array]]:
+    """Every link of the chain's tree with its robot frame and pose there: the links the
+    chain moves as lumped, the others on frame 0 where they sit with every joint at 0."""
+    root = chain.above[0].parent if chain.above else chain.base
+    to_frame0 = np.linalg.inv(base)
+    out = {root: (0, to_frame0)}
+    out.update({j.child: (0, to_frame0 @ t) for j, t in tree.below(root)})
+    out.update(bodies.frames)
+    return out

@@ -134,7 +134,7 @@ def view_robot(robot: Robot, urdf: Any = None) -> dict[str, Any]:
     if urdf is not None:
         from robocell.view.urdf_meshes import urdf_visuals
 
-        out["visuals"] = urdf_visuals(urdf, robot.n).frames
+        out["visuals"] = urdf_visuals(urdf, robot.n, robot.joint_names).frames
     return out
 
 

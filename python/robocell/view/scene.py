@@ -261,7 +261,7 @@ def robot_scene(robot: Any, q: Any = None, title: str | None = None, urdf: Any =
     if urdf is not None:
         from robocell.view.urdf_meshes import urdf_visuals
 
-        uv = urdf_visuals(urdf, robot.n)
+        uv = urdf_visuals(urdf, robot.n, robot.joint_names)
         visuals, skipped = uv.frames, uv.skipped
     entry, objects = _robot_entry("robot", chain, visuals)
     # The extent: the frames at q, and the base ± the offsets' total length.

@@ -4,14 +4,13 @@ URDF (ROS ``urdf`` XML): each ``<link>`` may have ``<visual>`` elements with an
 ``<origin xyz rpy>`` in the link frame and a ``<geometry>`` — ``<mesh filename scale>``,
 ``<box size>``, ``<cylinder radius length>`` (along the link's z) or ``<sphere radius>`` —
 and an optional ``<material><color rgba>``. :mod:`robocell.urdf` makes frame i of the
-robot the child link frame of the i-th movable joint and merges fixed joints (those before
-the first movable joint into ``base``, the others into the next joint's origin or the
-tool), so a link hangs on the frame of the last movable joint above it, moved by the fixed
-joints in between; links fixed to the root hang on frame 0 through the inverse of the base.
+robot the child link frame of the chain's i-th movable joint; every link hangs on the frame
+it moves with (:attr:`robocell.urdf.importer.Imported.link_frames`: the chain's links and
+the subtrees lumped into them, joints off the chain held at q = 0; the other links on
+frame 0, where they sit with every joint at 0).
 
-Mesh files: ``package://PKG/rest`` is looked up as a folder ``PKG`` next to the URDF's
-folder or any folder above it (the layout of a ROS workspace and of a downloaded
-description package) — or the URDF's own folder when it is named PKG; other names are
+Mesh files: ``package://PKG/rest`` is looked up by :mod:`robocell.urdf.package`
+(``ROS_PACKAGE_PATH``, then a folder ``PKG`` at or above the URDF's folder); other names are
 relative to the URDF's folder (``file://`` absolute paths as given). STL (binary or ASCII)
 and Collada (.dae) are drawn (Meshcat's three.js loaders); other formats are reported
 and skipped.
@@ -63,20 +62,11 @@ def _origin(el: ET.Element | None) -> Array:
 
 
 def resolve_mesh(filename: str, urdf: Path) -> Path | None:
-    """The mesh file a URDF names (module docstring), or None when it is not found."""
-    if filename.startswith("package://"):
-        pkg, _, rest = filename[len("package://") :].partition("/")
-        folder = urdf.resolve().parent
-        for d in [folder, *folder.parents]:
-            cand = d if d.name == pkg else d / pkg
-            if (cand / rest).is_file():
-                return cand / rest
-        return None
-    if filename.startswith("file://"):
-        p = Path(filename[len("file://") :])
-        return p if p.is_file() else None
-    p = urdf.resolve().parent / filename
-    return p if p.is_file() else None
+    """The mesh file a URDF names (:func:`robocell.urdf.package.resolve_uri`), or None
+    when it is not found."""
+    from robocell.urdf.package import resolve_uri
+
+    return resolve_uri(filename, urdf)
 
 
 def _material(colour: int, opacity: float) -> dict[str, Any]:
@@ -173,58 +163,47 @@ def _visual(vis: ET.Element, urdf: Path, T_frame_link: Array, skipped: list[str]
     return None
 
 
-def urdf_visuals(urdf: str | Path, n: int) -> UrdfVisuals:
+def _chain_ends(root: ET.Element, joints: list[str] | None) -> tuple[str | None, str | None]:
+    """(tip, base) of the chain whose movable joints are ``joints``: the child link of the
+    last and the parent link of the first (None, None: the default chain)."""
+    if not joints:
+        return None, None
+    ends = {j.attrib.get("name"): (j.find("parent"), j.find("child")) for j in root.findall("joint")}
+    first, last = ends.get(joints[0]), ends.get(joints[-1])
+    if first is None or last is None or first[0] is None or last[1] is None:
+        return None, None
+    return last[1].attrib.get("link"), first[0].attrib.get("link")
+
+
+def urdf_visuals(urdf: str | Path, n: int, joints: list[str] | None = None) -> UrdfVisuals:
     """The visuals of the URDF at ``urdf`` as three.js objects per robocell frame 0 … n
-    (module docstring); ``n`` is the robot's number of movable joints."""
+    (module docstring); ``n`` is the robot's number of movable joints and ``joints`` their
+    names (which chain of the URDF the robot is; default: the default chain)."""
+    from robocell.errors import ModelError
+    from robocell.urdf import _read
+    from robocell.urdf.importer import import_urdf
+
     path = Path(urdf)
-    root = ET.parse(path).getroot()
-    links = {el.attrib.get("name"): el for el in root.findall("link")}
-    joints = root.findall("joint")
-    child_of = {j.find("parent").attrib["link"]: [] for j in joints if j.find("parent") is not None}  # type: ignore[union-attr]
-    for j in joints:
-        p, c = j.find("parent"), j.find("child")
-        if p is not None and c is not None:
-            child_of.setdefault(p.attrib["link"], []).append(j)
-    children = {j.find("child").attrib["link"] for j in joints if j.find("child") is not None}  # type: ignore[union-attr]
-    roots = [name for name in links if name not in children]
     frames: list[list[dict[str, Any]]] = [[] for _ in range(n + 1)]
+    try:
+        text = _read(path)
+        tip, base = _chain_ends(ET.fromstring(text), joints)
+        imp = import_urdf(text, str(path), tip=tip, base=base)
+    except (ModelError, ET.ParseError) as e:
+        return UrdfVisuals(frames, [f"the URDF's chain could not be read: {e}"])
+    if len(imp.elements) != n:
+        return UrdfVisuals(frames, [f"the URDF's chain has {len(imp.elements)} joints, the robot {n}"])
+    root = ET.fromstring(text)
     skipped: list[str] = []
-    if not roots:
-        return UrdfVisuals(frames, ["the URDF has no root link"])
-    # Walk the chain from the root: (link, frame index, frame_from_link); before the first
-    # movable joint the frame is the root's (index -1), re-expressed in frame 0 at the end.
-    before: list[tuple[ET.Element, Array]] = []
-    base = np.eye(4)
-    stack: list[tuple[str, int, Array]] = [(roots[0], -1, np.eye(4))]
-    movable = 0
-    while stack:
-        name, k, T = stack.pop()
-        link = links.get(name)
-        if link is not None:
-            for vis in link.findall("visual"):
-                if k < 0:
-                    before.append((vis, T))
-                else:
-                    obj = _visual(vis, path, T, skipped)
-                    if obj:
-                        frames[k].append(obj)
-        for j in child_of.get(name, []):
-            child = j.find("child").attrib["link"]  # type: ignore[union-attr]
-            O = _origin(j.find("origin"))
-            if j.attrib.get("type", "fixed") == "fixed":
-                stack.append((child, k, T @ O))
-            else:
-                movable += 1
-                if movable > n:
-                    continue
-                if k < 0:
-                    base = T  # root → frame 0 (the fixed joints before the first movable one)
-                stack.append((child, movable, np.eye(4)))
-    inv = np.linalg.inv(base)
-    for vis, T in before:
-        obj = _visual(vis, path, inv @ T, skipped)
-        if obj:
-            frames[0].append(obj)
+    for link in root.findall("link"):
+        where = imp.link_frames.get(link.attrib.get("name", ""))
+        if where is None:
+            continue
+        k, T = where
+        for vis in link.findall("visual"):
+            obj = _visual(vis, path, T, skipped)
+            if obj:
+                frames[k].append(obj)
     return UrdfVisuals(frames, skipped)
 
 
