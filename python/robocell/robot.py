@@ -84,6 +84,10 @@ class Robot(IKMethods, DynamicsMethods):
             from robocell.urdf import load_urdf
 
             return load_urdf(p, tip=tip, base=base, inertia_check=inertia_check)
+        from robocell.urdf.reference import load_reference, names_urdf
+
+        if names_urdf(p):
+            return load_reference(p, tip=tip, base=base, inertia_check=inertia_check)
         if tip is not None or base is not None:
             raise InputError(
                 f"tip=/base= choose the chain of a URDF (.urdf, .xacro); `{p.name}` is a robot file "

@@ -80,6 +80,13 @@ class RobotSpec(_Strict):
     #: several robots names each one in ``robots[].id``.
     id: str = "R1"
     model: str
+    #: A URDF ``model`` (.urdf/.xacro): the links its chain ends at and starts from
+    #: (default: the longest actuated chain from the root; docs/robot-file.md).
+    tip_link: str | None = None
+    base_link: str | None = None
+    #: Link inertias that break I1 + I2 ≥ I3: ``warn`` (load with a warning) or ``strict``
+    #: (refuse); default: the robot file's own setting (``warn``).
+    inertia_check: Literal["warn", "strict"] | None = None
     base: Frame = Frame()
     #: Flange → gripper centre (TCP), length/angle units; added to the robot's own tool.
     tool: Frame | None = None

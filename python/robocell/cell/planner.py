@@ -130,7 +130,12 @@ def cell_robot(lc: LoadedCell) -> Robot:
     """The robot with its base at the cell's ``robot.base`` and the gripper centre as tool."""
     spec = lc.cell.the_robot
     candidate = lc.base_dir / spec.model
-    robot = Robot.load(candidate if candidate.suffix and candidate.exists() else spec.model)
+    robot = Robot.load(
+        candidate if candidate.suffix and candidate.exists() else spec.model,
+        tip=spec.tip_link,
+        base=spec.base_link,
+        inertia_check=spec.inertia_check,
+    )
     d = robot.to_dict()
     ru = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}[d.get("units", {}).get("length", "m")]
 

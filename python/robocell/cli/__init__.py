@@ -16,9 +16,11 @@ import importlib
 import os
 import pkgutil
 import sys
+import warnings
 from collections.abc import Sequence
+from typing import Any
 
-from robocell.errors import RobocellError
+from robocell.errors import RobocellError, RobocellWarning
 
 EXIT_USER_ERROR = 2
 
@@ -53,10 +55,25 @@ def _one_line(err: BaseException) -> str:
     return text if len(text) <= MAX_ERROR_LINE else text[: MAX_ERROR_LINE - 1] + "…"
 
 
+def _one_line_warnings(show: Any) -> Any:
+    """``warnings.showwarning`` printing robocell's warnings as one line each
+    (``robocell: warning: …``) and the others through ``show``."""
+
+    def _show(message: Any, category: type[Warning], *rest: Any, **kw: Any) -> None:
+        if issubclass(category, RobocellWarning):
+            print(f"robocell: warning: {_one_line(message)}", file=sys.stderr)
+        else:
+            show(message, category, *rest, **kw)
+
+    return _show
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``robocell`` command; returns the exit status."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    saved = warnings.showwarning
+    warnings.showwarning = _one_line_warnings(saved)
     try:
         status = args.func(args)
     except RobocellError as err:
@@ -80,6 +97,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("robocell: interrupted", file=sys.stderr)
         return 130
+    finally:
+        warnings.showwarning = saved
     return int(status or 0)
 
 

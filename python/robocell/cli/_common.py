@@ -10,6 +10,30 @@ import numpy as np
 
 from robocell.errors import InputError
 
+ROBOT_HELP = "robot file (.yaml/.json), URDF (.urdf/.xacro) or zoo name (e.g. puma560)"
+
+
+def add_robot_argument(parser: Any, name: str = "robot", help: str = ROBOT_HELP) -> None:
+    """The robot positional argument and the options that say how to load it:
+    ``--tip``/``--base`` (the URDF chain's end links) and ``--inertia-check``."""
+    parser.add_argument(name, help=help)
+    parser.add_argument(
+        "--tip", help="URDF: the link the chain ends at (default: the end of the longest actuated chain)"
+    )
+    parser.add_argument("--base", help="URDF: the link the chain starts from (default: the root link)")
+    parser.add_argument(
+        "--inertia-check",
+        choices=["warn", "strict"],
+        help="link inertias breaking I1 + I2 ≥ I3: warn (default) or refuse (strict)",
+    )
+
+
+def load_robot(args: Any, name: str = "robot") -> Any:
+    """The robot the arguments of :func:`add_robot_argument` name."""
+    from robocell.robot import Robot
+
+    return Robot.load(getattr(args, name), tip=args.tip, base=args.base, inertia_check=args.inertia_check)
+
 
 def parse_floats(text: str, what: str) -> list[float]:
     """Parse ``"0,30,-45"`` (commas or spaces) into floats with a clear error."""

@@ -16,14 +16,14 @@ from typing import Any
 
 import numpy as np
 
-from robocell.cli._common import parse_floats, print_json
+from robocell.cli._common import add_robot_argument, load_robot, parse_floats, print_json
 
 
 def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p = sub.add_parser(
         "dyn", help="drive forces along a motion: peak/RMS vs effort limits, power, energy, plot"
     )
-    p.add_argument("robot", help="robot file (.yaml/.json/.urdf) or zoo name (e.g. puma560)")
+    add_robot_argument(p)
     p.add_argument("motion", help="motion file (.yaml/.json: quintic or samples; .csv: t,q1..qn)")
     p.add_argument("--payload-mass", type=float, help="payload at the tool, kg (overrides the motion file's)")
     p.add_argument("--payload-com", help="payload centre of mass in the tool frame, m (x,y,z)")
@@ -47,11 +47,10 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
 
 
 def run(args: argparse.Namespace) -> int:
-    import robocell
     from robocell.dynamics.motion_file import MAX_SAMPLES, read_motion
     from robocell.dynamics.results import Payload
 
-    robot = robocell.Robot.load(args.robot)
+    robot = load_robot(args)
     motion = read_motion(args.motion, list(robot.prismatic), args.max_samples or MAX_SAMPLES)
     payload: Any = motion.payload
     if args.payload_mass is not None:

@@ -9,16 +9,15 @@ from typing import Any
 import numpy as np
 
 from robocell import _native
-from robocell.cli._common import joint_values, parse_floats, print_json
+from robocell.cli._common import add_robot_argument, joint_values, load_robot, parse_floats, print_json
 from robocell.errors import InputError
 
-ROBOT_HELP = "robot file (.yaml/.json/.urdf) or zoo name (e.g. puma560)"
 CONVENTIONS = ("rpy", "zxz", "zyz")
 
 
 def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p = sub.add_parser("ik", help="inverse kinematics of a gripper pose (LM, closed forms, textbook method)")
-    p.add_argument("robot", help=ROBOT_HELP)
+    add_robot_argument(p)
     g = p.add_mutually_exclusive_group(required=True)
     g.add_argument("--pose", help="x,y,z[,a,b,c]: position and three angles in --angles")
     g.add_argument("--matrix", help="16 values of the 4x4 world_from_tool matrix, row by row")
@@ -71,9 +70,8 @@ def out_q(robot: Any, q: np.ndarray, args: argparse.Namespace) -> list[float]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from robocell.robot import Robot
 
-    robot = Robot.load(args.robot)
+    robot = load_robot(args)
     T = pose_matrix(args)
     q0 = None
     if args.q0 is not None:

@@ -8,14 +8,14 @@ from __future__ import annotations
 
 import argparse
 
-from robocell.cli._common import print_json
+from robocell.cli._common import add_robot_argument, load_robot, print_json
 
 
 def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p = sub.add_parser(
         "lagrange", help="Lagrange's equations of a small arm, derived symbolically (text/LaTeX)"
     )
-    p.add_argument("robot", help="robot file (.yaml/.json) or zoo name (e.g. two_link_planar)")
+    add_robot_argument(p, help="robot file (.yaml/.json), URDF or zoo name (e.g. two_link_planar)")
     p.add_argument("--latex", action="store_true", help="LaTeX (align*) instead of text")
     group = p.add_mutually_exclusive_group()
     group.add_argument("--symbols", action="store_true", help="symbols for every parameter")
@@ -25,9 +25,8 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
 
 
 def run(args: argparse.Namespace) -> int:
-    import robocell
 
-    robot = robocell.Robot.load(args.robot)
+    robot = load_robot(args)
     symbolic: bool | str = True if args.symbols else False if args.numbers else "auto"
     eq = robot.lagrange(latex=args.latex, symbolic=symbolic)
     if args.json:

@@ -11,16 +11,21 @@ from typing import Any
 
 import numpy as np
 
-from robocell.cli._common import joint_values, matrix_text, parse_floats, print_json
+from robocell.cli._common import (
+    add_robot_argument,
+    joint_values,
+    load_robot,
+    matrix_text,
+    parse_floats,
+    print_json,
+)
 from robocell.errors import InputError
 from robocell.robot import ANGLE_CONVENTIONS, Robot
-
-ROBOT_HELP = "robot file (.yaml/.json/.urdf) or zoo name (e.g. puma560)"
 
 
 def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     d = sub.add_parser("describe", help="kinematic pair table and structure analysis of a robot")
-    d.add_argument("robot", help=ROBOT_HELP)
+    add_robot_argument(d)
     d.add_argument("--json", action="store_true", help="machine-readable output")
     d.add_argument("--plot", metavar="OUT", help="draw the arm with its DH frames (SVG/PNG)")
     d.add_argument("--q", help="joint values for the plot (default zeros)")
@@ -29,7 +34,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     d.set_defaults(func=describe)
 
     f = sub.add_parser("fk", help="forward kinematics: T_0n, position and orientation angles")
-    f.add_argument("robot", help=ROBOT_HELP)
+    add_robot_argument(f)
     g = f.add_mutually_exclusive_group(required=True)
     g.add_argument("--q", help="joint values, e.g. 0,30,-45")
     g.add_argument("--q-file", metavar="CSV", help="one configuration per row (header optional)")
@@ -43,7 +48,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     f.set_defaults(func=fk)
 
     c = sub.add_parser("convert", help="write the robot in the other DH convention or as URDF")
-    c.add_argument("robot", help=ROBOT_HELP)
+    add_robot_argument(c)
     c.add_argument("--to", required=True, choices=["standard", "modified", "urdf", "json"])
     c.add_argument("-o", "--out", help="output file (refuses to overwrite an existing file)")
     c.set_defaults(func=convert)
@@ -116,7 +121,7 @@ def pair_table(robot: Robot) -> str:
 
 
 def describe(args: argparse.Namespace) -> int:
-    robot = Robot.load(args.robot)
+    robot = load_robot(args)
     s = robot.structure()
     if args.plot:
         q = (
@@ -214,7 +219,7 @@ def _read_q_file(robot: Robot, path: str, deg: bool, mm: bool) -> list[np.ndarra
 
 
 def fk(args: argparse.Namespace) -> int:
-    robot = Robot.load(args.robot)
+    robot = load_robot(args)
     if args.q_file:
         qs = _read_q_file(robot, args.q_file, args.deg, args.mm)
     else:
@@ -255,7 +260,7 @@ def fk(args: argparse.Namespace) -> int:
 def convert(args: argparse.Namespace) -> int:
     from robocell.yaml_out import dump_yaml
 
-    robot = Robot.load(args.robot)
+    robot = load_robot(args)
     if args.to == "urdf":
         from robocell.urdf import export_urdf
 

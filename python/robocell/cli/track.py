@@ -22,10 +22,9 @@ import numpy as np
 
 from robocell import _native
 from robocell._reader import Doc, clip, read_document, read_table
-from robocell.cli._common import print_json
+from robocell.cli._common import add_robot_argument, load_robot, print_json
 from robocell.errors import InputError
 
-ROBOT_HELP = "robot file (.yaml/.json/.urdf) or zoo name (e.g. puma560)"
 ANGLE_NAMES = {
     "rpy": ("roll", "pitch", "yaw"),
     "zxz": ("psi", "theta", "phi"),
@@ -35,7 +34,7 @@ ANGLE_NAMES = {
 
 def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p = sub.add_parser("track", help="track a cartesian path: joint table, rates, jumps, path deviation")
-    p.add_argument("robot", help=ROBOT_HELP)
+    add_robot_argument(p)
     p.add_argument("path", help="path file (.csv, .yaml, .json)")
     p.add_argument(
         "--angles", choices=list(ANGLE_NAMES), default=None, help="angle convention (CSV; default rpy)"
@@ -199,9 +198,8 @@ def _six_or_three(doc: Doc, path: str, raw: Any) -> list[float]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from robocell.robot import Robot
 
-    robot = Robot.load(args.robot)
+    robot = load_robot(args)
     path = Path(args.path)
     if not path.exists():
         raise InputError(f"{path}: no such path file")

@@ -14,13 +14,13 @@ import sys
 import webbrowser
 from pathlib import Path
 
-from robocell.cli._common import joint_values, parse_floats
+from robocell.cli._common import add_robot_argument, joint_values, load_robot, parse_floats
 from robocell.errors import InputError
 
 
 def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     v = sub.add_parser("view", help="interactive 3D view of a robot or a planned cell (one HTML file)")
-    v.add_argument("target", help="cell file (.yaml/.json with `equipment`), robot file or zoo name")
+    add_robot_argument(v, "target", "cell file (.yaml/.json with `equipment`), robot file, URDF or zoo name")
     v.add_argument("--q", help="robot: joint values to show, e.g. 0,-30,30,0,45,0 (default zeros)")
     v.add_argument("--deg", action="store_true", help="revolute values in --q are degrees")
     v.add_argument("--mm", action="store_true", help="prismatic values in --q are millimetres")
@@ -58,11 +58,11 @@ def view(args: argparse.Namespace) -> int:
         scene = cell_scene(result.to_dict())
         name = Path(args.target).stem
     else:
-        from robocell.robot import Robot
+        from robocell.robot import URDF_SUFFIXES
 
-        robot = Robot.load(args.target)
+        robot = load_robot(args, "target")
         q = joint_values(robot, parse_floats(args.q, "--q"), args.deg, args.mm) if args.q else None
-        urdf = Path(args.target) if Path(args.target).suffix.lower() == ".urdf" else None
+        urdf = Path(args.target) if args.target.lower().endswith(URDF_SUFFIXES) else None
         scene = robot_scene(robot, q, urdf=urdf)
         for what in scene.get("skipped", []):
             print(f"robocell: warning: not drawn: {what}", file=sys.stderr)

@@ -318,8 +318,8 @@ def choose_chain(tree: Tree, tip: str | None = None, base: str | None = None) ->
     if tip is None:
         joints, branch = _default_path(tree, base)
         tip = joints[-1].child if joints else base
-        if branch is not None:
-            notes.append(f"{branch}; the chain ends there: pass tip= to take one of them")
+        if branch is not None and any(j.movable for j in joints):
+            notes.append(f"the default chain ends at link `{tip}`: {branch}; pass tip= to follow one of them")
     else:
         joints = _path_between(tree, base, tip)
         branch = None
