@@ -31,6 +31,7 @@ PACKAGES = (
     "robocell.parallel",
     "robocell.dynamics",
     "robocell.ik",
+    "robocell.urdf",
 )
 #: Entry points that take no input worth fuzzing or that write files/plots.
 SKIP = {"plot", "show", "save", "write_csv", "animate", "to_svg", "write_report", "render_html"}
