@@ -61,7 +61,8 @@ TREE = """<?xml version="1.0"?>
   <joint name="hand_joint" type="fixed"><parent link="l2"/><child link="hand"/>
     <origin xyz="0.3 0 0" rpy="0 0 1.5707963267948966"/></joint>
   <joint name="finger_a" type="prismatic"><parent link="hand"/><child link="fa"/>
-    <origin xyz="0 0.05 0"/><axis xyz="0 1 0"/><limit lower="0" upper="0.04" effort="10" velocity="0.1"/></joint>
+    <origin xyz="0 0.05 0"/><axis xyz="0 1 0"/>
+    <limit lower="0" upper="0.04" effort="10" velocity="0.1"/></joint>
   <joint name="finger_b" type="prismatic"><parent link="hand"/><child link="fb"/>
     <origin xyz="0 -0.05 0"/><axis xyz="0 -1 0"/><limit lower="0" upper="0.04" effort="10" velocity="0.1"/>
     <mimic joint="finger_a"/></joint>
