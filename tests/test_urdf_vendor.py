@@ -222,3 +222,20 @@ def test_arm_agrees_with_pinocchio(row: tuple) -> None:  # type: ignore[type-arg
         _close(robot.gravload(q), pin.computeGeneralizedGravity(model, data, qp)[cols], "gravity")
         tau = pin.rnea(model, data, qp, v, a)[cols]
         _close(robot.rne(q, qd, qdd, friction=False, motor_inertia=False), tau, "RNEA")
+
+
+def test_pybullet_xarm6_published_inertias_load_with_a_warning() -> None:
+    """pybullet's xArm6 links 2 and 3 break I1 + I2 ≥ I3 (Pinocchio loads them as they are):
+    a warning names each link's <inertial> with its line and numbers; strict refuses."""
+    path = _file("pybullet", "xarm/xarm6_robot.urdf")
+    with pytest.warns(ModelWarning) as caught:
+        robot = robocell.Robot.load(path)
+    messages = [str(w.message) for w in caught]
+    assert len(messages) == 2 and messages == robot.notes
+    for message, link in zip(messages, ("link2", "link3"), strict=True):
+        assert f"at `robot[@name='xarm6']/link[@name='{link}']/inertial`: link `{link}`" in message
+        assert "violates the triangle inequality of principal moments: principal moments" in message
+    assert "I1 + I2 = 0.0267015 < I3 = 0.0268997" in messages[0]
+    with pytest.raises(ModelError, match='inertia_check="strict" refuses it') as info:
+        robocell.Robot.load(path, inertia_check="strict")
+    assert info.value.line == int(messages[0].split(":")[1]) and "link2" in str(info.value)
