@@ -262,7 +262,7 @@ def _link_frames(tree: Tree, chain: Chain, bodies: _Bodies, base: Array) -> dict
     """Every link of the chain's tree with its robot frame and pose there: the links the
     chain moves as lumped, the others on frame 0 where they sit with every joint at 0."""
     root = chain.above[0].parent if chain.above else chain.base
-    to_frame0 = np.linalg.inv(base)
+    to_frame0 = np.linalg.inv(base).astype(np.float64)
     out = {root: (0, to_frame0)}
     out.update({j.child: (0, to_frame0 @ t) for j, t in tree.below(root)})
     out.update(bodies.frames)

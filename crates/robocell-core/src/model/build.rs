@@ -417,7 +417,7 @@ fn inertial(
                 doc.error_at(
                     &ip,
                     format!(
-                        "{m}; loaded anyway (Pinocchio and RTB accept such data;                          `inertia_check: strict` refuses it)"
+                        "{m}; loaded anyway (Pinocchio and RTB accept such data; `inertia_check: strict` refuses it)"
                     ),
                 )
                 .to_string(),
