@@ -1,3 +1,3 @@
 # A URDF-reference robot file with a misspelt field.
-urdf: urdf_triangle_inertia.urdf
+urdf: with_options/urdf_triangle_inertia.urdf
 tpi: l1
