@@ -342,3 +342,27 @@ def test_cli_tip_and_one_line_warnings(tree: Path, capsys: pytest.CaptureFixture
     assert warned and all(line.startswith("robocell: warning: ") for line in warned)
     assert main(["describe", "puma560", "--tip", "x"]) == 2
     assert "tip=/base= choose the chain of a URDF" in capsys.readouterr().err
+
+
+def test_a_cell_takes_the_urdf_chain_its_robot_names(tmp_path: Path) -> None:
+    from robocell.cell.description import load_cell
+    from robocell.cell.planner import cell_robot
+
+    (tmp_path / "gripper_arm.urdf").write_text(TREE)
+    text = (Path(__file__).parents[1] / "examples/cells/two_machine_cell.yaml").read_text()
+    assert "  model: ur5\n" in text
+    cell = tmp_path / "cell.yaml"
+    cell.write_text(
+        text.replace(
+            "  model: ur5\n", "  model: gripper_arm.urdf\n  tip_link: tcp\n  inertia_check: strict\n"
+        )
+    )
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ModelWarning)
+        robot = cell_robot(load_cell(cell))
+    assert robot.joint_names == ["j1", "j2"]
+    np.testing.assert_allclose(robot.tool[:3, 3], [0.4, 0, 0.05 + 0.12])  # the tcp, then the cell tool
+    assert any("finger_a" in n for n in robot.notes)
+    cell.write_text(text.replace("  model: ur5\n", "  model: gripper_arm.urdf\n  tip_link: nowhere\n"))
+    with pytest.raises(ModelError, match="tip=`nowhere` is not a link of the URDF"):
+        cell_robot(load_cell(cell))
