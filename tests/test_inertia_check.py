@@ -136,3 +136,5 @@ def test_a_singular_mass_matrix_is_a_clear_error_in_forward_dynamics() -> None:
     robot = robocell.Robot.from_dict(d)
     with pytest.raises(RobocellError, match="the mass matrix is not positive definite at joint 2"):
         robot.accel([0.1, 0.2], [0.0, 0.0], [0.0, 0.0])
+    with pytest.raises(RobocellError, match="every joint must move some mass or inertia"):
+        robot.fdyn(1.0, [0.1, 0.2], [0.0, 0.0], lambda t, q, qd: [0.0, 0.0])
