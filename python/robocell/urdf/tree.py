@@ -175,7 +175,7 @@ def read_tree(file: str, robot: Element) -> Tree:
 
 
 def _names(names: list[str]) -> str:
-    shown = ", ".join(f"`{n}`" if not n.startswith("`") else n for n in names[:NOTE_NAMES])
+    shown = ", ".join(f"`{n}`" for n in names[:NOTE_NAMES])
     return shown + (f" … and {len(names) - NOTE_NAMES} more" if len(names) > NOTE_NAMES else "")
 
 
