@@ -506,8 +506,10 @@ def _layout(r: CellResult) -> dict[str, Any]:
 
 def _urdf_file(lc: LoadedCell) -> Path | None:
     """The URDF the cell's robot was loaded from (its visuals are drawn in the 3D view), or None."""
+    from robocell.robot import URDF_SUFFIXES
+
     candidate = lc.base_dir / lc.cell.the_robot.model
-    return candidate if candidate.suffix.lower() == ".urdf" and candidate.is_file() else None
+    return candidate if candidate.name.lower().endswith(URDF_SUFFIXES) and candidate.is_file() else None
 
 
 def _footprint(b: Box) -> dict[str, Any]:
