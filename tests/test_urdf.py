@@ -1,4 +1,4 @@
-"""URDF import/export (issue 2 §2): round trips on the zoo, a hand-checked URDF, the bad corpus."""
+"""URDF import/export: round trips on the zoo, a hand-checked URDF, the bad corpus."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The serial robot model (issue 2; spec §1–§5).
+"""The serial robot model (docs/robot-file.md, docs/kinematics.md).
 
 A :class:`Robot` is built from its kinematic pair (DH) table — a YAML/JSON robot file,
 a dict of the same schema, a zoo name or a URDF — and is immutable. All quantities are

@@ -1,5 +1,5 @@
 //! `_native.Robot`: the robot model, forward kinematics, velocities, Jacobians,
-//! structure analysis and DH conversion (issue 2). Python wraps it in `robocell.Robot`.
+//! structure analysis and DH conversion. Python wraps it in `robocell.Robot`.
 
 use nalgebra::Vector3;
 use numpy::{

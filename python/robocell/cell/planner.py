@@ -1,4 +1,4 @@
-"""Motion planning of the cell cycle (issue 8 §2; spec §10, textbook §12.2 and §15).
+"""Motion planning of the cell cycle (textbook §12.2 and §15).
 
 For each robot move of the service cycle: the four characteristic points A_H, A_Y, A_П,
 A_K (:mod:`robocell.cell.geometry`), inverse kinematics at each with one branch kept
@@ -39,7 +39,7 @@ Array = NDArray[np.float64]
 
 #: Spline families through four points compared as variants (§15), with their knot counts.
 FAMILIES: dict[str, int] = {"4-3-4": 4, "3-5-3": 4, "5-2-4": 4, "4-2-5": 4, "7": 4, "3-3-3-3-3": 6}
-#: FK of every planned point must reproduce it within this distance (issue 8 §7: 0.01 mm).
+#: FK of every planned point must reproduce it within this distance (0.01 mm).
 POINT_TOLERANCE = 1e-5
 
 

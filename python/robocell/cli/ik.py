@@ -1,4 +1,4 @@
-"""``robocell ik``: inverse kinematics of one pose (issue 3)."""
+"""``robocell ik``: inverse kinematics of one pose."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""``robocell describe``, ``robocell fk`` and ``robocell convert`` (issue 2)."""
+"""``robocell describe``, ``robocell fk`` and ``robocell convert``."""
 
 from __future__ import annotations
 

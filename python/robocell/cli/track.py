@@ -1,4 +1,4 @@
-"""``robocell track``: follow a cartesian path with inverse kinematics (issue 3, §8.3).
+"""``robocell track``: follow a cartesian path with inverse kinematics (textbook §8.3).
 
 Path files:
 

@@ -1,4 +1,4 @@
-//! The robot file: the one definition of its schema (spec §3, issue 2 §2).
+//! The robot file: the one definition of its schema (docs/robot-file.md).
 //!
 //! A robot is its kinematic pair table, one row per joint from base to gripper.
 //! `convention: standard` (the textbook's distal DH): frame i−1 → i is
