@@ -17,7 +17,9 @@ from robocell.errors import (
     InputError,
     LimitError,
     ModelError,
+    ModelWarning,
     RobocellError,
+    RobocellWarning,
 )
 from robocell.robot import Robot
 from robocell.spatial import Pose
@@ -50,6 +52,8 @@ __all__ = [
     "ArgumentTypeError",
     "ConvergenceError",
     "LimitError",
+    "RobocellWarning",
+    "ModelWarning",
 ]
 
 from robocell._boundary import guard  # noqa: E402

@@ -157,36 +157,37 @@ def _block(text: str) -> tuple[str, str] | None:
     return rest, block
 
 
-def parse_text(text: str, name: str) -> tuple[_native.Robot, Configs]:
-    """A robot file's text (YAML/JSON) → the compiled robot and its configurations."""
+def parse_text(text: str, name: str, inertia_check: str | None = None) -> tuple[_native.Robot, Configs]:
+    """A robot file's text (YAML/JSON) → the compiled robot and its configurations
+    (``inertia_check`` as in :meth:`robocell.Robot.load`)."""
     if FIELD not in text:  # the common case: the compiled reader alone, unchanged
-        native = _native.Robot.parse(text, name)
+        native = _native.Robot.parse(text, name, inertia_check)
         return native, empty(native.name)
     split = _block(text)
     if split is not None:  # the zoo's layout: one read of each part, lines kept
         rest_text, block = split
-        native = _native.Robot.parse(rest_text, name)
+        native = _native.Robot.parse(rest_text, name, inertia_check)
         doc = parse_document(block, name)
         return native, validate(doc, doc.value.get(FIELD) if isinstance(doc.value, dict) else None, native)
     doc = parse_document(text, name)
     if not isinstance(doc.value, dict) or FIELD not in doc.value:
-        native = _native.Robot.parse(text, name)
+        native = _native.Robot.parse(text, name, inertia_check)
         return native, empty(native.name)
     rest = {k: v for k, v in doc.value.items() if k != FIELD}
     try:
-        native = _native.Robot.parse(json.dumps(rest), name)
+        native = _native.Robot.parse(json.dumps(rest), name, inertia_check)
     except ModelError as err:
         raise _relocated(err, doc) from None
     return native, validate(doc, doc.value[FIELD], native)
 
 
-def read_file(path: str) -> tuple[_native.Robot, Configs]:
+def read_file(path: str, inertia_check: str | None = None) -> tuple[_native.Robot, Configs]:
     """A robot file (.yaml/.yml/.json) → the compiled robot and its configurations."""
     if not _mentions_configs(path):  # unchanged: the compiled reader reads the file itself
-        native = _native.Robot.load(path)
+        native = _native.Robot.load(path, inertia_check)
         return native, empty(native.name)
     text, name = read_text(path, "robot file")
-    return parse_text(text, name)
+    return parse_text(text, name, inertia_check)
 
 
 def _mentions_configs(path: str) -> bool:
@@ -199,14 +200,16 @@ def _mentions_configs(path: str) -> bool:
         return False  # the compiled reader reports what is wrong
 
 
-def from_dict(description: dict[str, Any], name: str) -> tuple[_native.Robot, Configs]:
+def from_dict(
+    description: dict[str, Any], name: str, inertia_check: str | None = None
+) -> tuple[_native.Robot, Configs]:
     """A robot description dict (robot-file schema, ``configs`` optional)."""
     if not isinstance(description, dict):
         raise InputError(
             f"a robot description is a dict with the robot-file schema, got {type(description).__name__}"
         )
     rest = {k: v for k, v in description.items() if k != FIELD}
-    native = _native.Robot.parse(json.dumps(rest), name)
+    native = _native.Robot.parse(json.dumps(rest), name, inertia_check)
     if FIELD not in description:
         return native, empty(native.name)
     return native, validate(Doc(name, description, {}), description[FIELD], native)

@@ -1,11 +1,11 @@
-"""The cell file (issue 8 §1): one schema, YAML or JSON, errors located like the robot files.
+"""The cell file (docs/cell.md): one schema, YAML or JSON, errors located like the robot files.
 
 The schema is these pydantic models (``schema/cell.schema.json`` is generated from them).
 Files are parsed by the Rust document reader, which records the line and column of every
 field path; a validation error is reported at the position of its path, with pydantic's
 description of what would be valid.
 
-Frames and units (spec §12): the **cell frame** is the inertial frame of the layout (Z up).
+Frames and units (textbook §12): the **cell frame** is the inertial frame of the layout (Z up).
 Each piece of equipment has its frame: Z up, X toward its front face, Y from machine j
 toward machine j+1 along the process. Lengths are in the file's ``units.length``, angles
 in ``units.angle`` (default mm and deg), masses kg, times s. Internally everything is SI.
@@ -80,6 +80,13 @@ class RobotSpec(_Strict):
     #: several robots names each one in ``robots[].id``.
     id: str = "R1"
     model: str
+    #: A URDF ``model`` (.urdf/.xacro): the links its chain ends at and starts from
+    #: (default: the longest actuated chain from the root; docs/robot-file.md).
+    tip_link: str | None = None
+    base_link: str | None = None
+    #: Link inertias that break I1 + I2 ≥ I3: ``warn`` (load with a warning) or ``strict``
+    #: (refuse); default: the robot file's own setting (``warn``).
+    inertia_check: Literal["warn", "strict"] | None = None
     base: Frame = Frame()
     #: Flange → gripper centre (TCP), length/angle units; added to the robot's own tool.
     tool: Frame | None = None

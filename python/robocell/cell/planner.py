@@ -1,4 +1,4 @@
-"""Motion planning of the cell cycle (issue 8 §2; spec §10, textbook §12.2 and §15).
+"""Motion planning of the cell cycle (textbook §12.2 and §15).
 
 For each robot move of the service cycle: the four characteristic points A_H, A_Y, A_П,
 A_K (:mod:`robocell.cell.geometry`), inverse kinematics at each with one branch kept
@@ -41,7 +41,7 @@ Array = NDArray[np.float64]
 
 #: Spline families through four points compared as variants (§15), with their knot counts.
 FAMILIES: dict[str, int] = {"4-3-4": 4, "3-5-3": 4, "5-2-4": 4, "4-2-5": 4, "7": 4, "3-3-3-3-3": 6}
-#: FK of every planned point must reproduce it within this distance (issue 8 §7: 0.01 mm).
+#: FK of every planned point must reproduce it within this distance (0.01 mm).
 POINT_TOLERANCE = 1e-5
 
 
@@ -161,7 +161,12 @@ def cell_robot(lc: LoadedCell) -> Robot:
 def _placed_robot(lc: LoadedCell) -> Robot:
     spec = lc.cell.the_robot
     candidate = lc.base_dir / spec.model
-    robot = Robot.load(candidate if candidate.suffix and candidate.exists() else spec.model)
+    robot = Robot.load(
+        candidate if candidate.suffix and candidate.exists() else spec.model,
+        tip=spec.tip_link,
+        base=spec.base_link,
+        inertia_check=spec.inertia_check,
+    )
     d = robot.to_dict()
     ru = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}[d.get("units", {}).get("length", "m")]
 
@@ -173,7 +178,7 @@ def _placed_robot(lc: LoadedCell) -> Robot:
     base = frame_pose(spec.base, lc.cell.units) @ robot.base
     tool = robot.tool @ (frame_pose(spec.tool, lc.cell.units) if spec.tool else np.eye(4))
     d["base"], d["tool"] = as_matrix(base), as_matrix(tool)
-    return Robot.from_dict(d, name=f"{robot.name} in {lc.cell.name}")
+    return robot._derived(d, name=f"{robot.name} in {lc.cell.name}")
 
 
 def drive_limits(lc: LoadedCell, robot: Robot) -> tuple[Array, Array, Array, list[str], list[str]]:

@@ -1,21 +1,21 @@
 <?xml version="1.0"?>
-<!-- Not a serial chain: link "base" has two child joints (a branching tree). -->
-<robot name="branching">
+<!-- The only chain runs through a mimic joint: j2 follows j1, so it is no row of its own. -->
+<robot name="mimic_on_chain">
   <link name="base"/>
-  <link name="arm_a"/>
-  <link name="arm_b"/>
+  <link name="l1"/>
+  <link name="l2"/>
   <joint name="j1" type="revolute">
     <parent link="base"/>
-    <child link="arm_a"/>
-    <origin xyz="0 0 0.3" rpy="0 0 0"/>
+    <child link="l1"/>
     <axis xyz="0 0 1"/>
     <limit lower="-3" upper="3" effort="50" velocity="2"/>
   </joint>
   <joint name="j2" type="revolute">
-    <parent link="base"/>
-    <child link="arm_b"/>
-    <origin xyz="0.2 0 0.3" rpy="0 0 0"/>
+    <parent link="l1"/>
+    <child link="l2"/>
+    <origin xyz="0.3 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-3" upper="3" effort="50" velocity="2"/>
+    <mimic joint="j1" multiplier="-1"/>
   </joint>
 </robot>
