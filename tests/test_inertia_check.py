@@ -37,6 +37,11 @@ def rtb_original(tmp_path: Path, name: str) -> Path:
     return p
 
 
+def _line_of(path: Path, text: str) -> int:
+    """1-based line of the first line of ``path`` that contains ``text``."""
+    return next(k for k, line in enumerate(path.read_text().splitlines(), 1) if text in line)
+
+
 def loaded_with_warnings(*args: object, **kw: object) -> tuple[robocell.Robot, list[str]]:
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -49,7 +54,8 @@ def test_rtb_puma560_loads_with_a_warning_per_link(tmp_path: Path) -> None:
     robot, messages = loaded_with_warnings(p)
     assert messages == robot.notes and len(messages) == 2
     link1, link3 = messages
-    assert link1.startswith(f"{p}:42:") and "at `joints[0].link.inertia`" in link1
+    assert link1.startswith(f"{p}:{_line_of(p, 'inertia: [0, 0.35, 0, 0, 0, 0]')}:")
+    assert "at `joints[0].link.inertia`" in link1
     assert "principal moments 0.000000e0, 0.000000e0, 3.500000e-1 kg·m²" in link1
     assert "I1 + I2 = 0.000000e0 < I3 = 3.500000e-1" in link1
     assert "at `joints[2].link.inertia`" in link3 and "I1 + I2 = 7.850000e-2 < I3 = 8.600000e-2" in link3
@@ -70,7 +76,8 @@ def test_strict_refuses_and_the_argument_overrides_the_file(tmp_path: Path) -> N
     p = rtb_original(tmp_path, "puma560")
     with pytest.raises(ModelError, match="`inertia_check: strict` refuses it") as info:
         robocell.Robot.load(p, inertia_check="strict")
-    assert info.value.line == 42 and info.value.path == "joints[0].link.inertia"
+    assert info.value.line == _line_of(p, "inertia: [0, 0.35, 0, 0, 0, 0]")
+    assert info.value.path == "joints[0].link.inertia"
     strict = tmp_path / "strict.yaml"
     strict.write_text("inertia_check: strict\n" + p.read_text())
     with pytest.raises(ModelError, match="triangle inequality"):

@@ -127,8 +127,8 @@ class Robot(IKMethods, DynamicsMethods):
     def _derived(self, description: dict[str, Any], name: str) -> Robot:
         """A robot made from this one's description (placed in a cell …): same notes,
         not announced again."""
-        native = _native.Robot.parse(json.dumps(description), name)
-        return Robot(native, _configs.carried(self._configs, native.name), self._notes)
+        native, configs = _configs.from_dict(description, name)
+        return Robot(native, configs, self._notes)
 
     @property
     def notes(self) -> list[str]:

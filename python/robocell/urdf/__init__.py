@@ -122,7 +122,7 @@ def load_urdf(
     # violation there repeats one already noted.
     notes = imp.notes + (imp.inertia_notes or list(native.notes))
     _warn(notes)
-    return Robot(native, notes)
+    return Robot(native, notes=notes)
 
 
 __all__ = ["load_urdf", "export_urdf", "urdf_to_dict"]
