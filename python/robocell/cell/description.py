@@ -23,6 +23,7 @@ from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError,
 
 from robocell import _native
 from robocell._reader import clip, read_text
+from robocell.cell.signals import RobotIO, check_io
 from robocell.design.space import Design
 from robocell.errors import ModelError
 
@@ -104,6 +105,9 @@ class RobotSpec(_Strict):
     #: Default velocity / acceleration for joints whose file gives no limits (rad/s, rad/s²; m/s, m/s²).
     default_velocity: float = Field(1.0, gt=0)
     default_acceleration: float = Field(2.0, gt=0)
+    #: The robot's digital I/O in the exported programs (robocell.cell.signals; defaults
+    #: when absent): gripper outputs, machine and transfer-position inputs.
+    io: RobotIO | None = None
 
 
 class Gripper(_Strict):
@@ -495,6 +499,7 @@ def check_references(lc: LoadedCell) -> None:
         raise lc.error("scene", "the one_gripper_storage scene needs `storage` positions")
     _check_grippers(lc, ids)
     _check_zone_groups(lc)
+    check_io(lc)
 
 
 def _check_devices(lc: LoadedCell) -> None:

@@ -710,6 +710,8 @@ def linked_result_dict(r: LinkedResult) -> dict[str, Any]:
             {"robot": st.robot_id, "takes_from": st.takes_from, "puts_into": st.puts_into, **d}
             for st, d in zip(r.stations, per, strict=True)
         ],
+        # each robot's digital I/O for the exported programs (robocell.cell.signals)
+        "io": {k: v for d in per for k, v in d["io"].items()},
     }
 
 

@@ -27,6 +27,7 @@ from robocell.cell.geometry import frame_pose, length_scale
 from robocell.cell.planner import CellPlan, PlannedMove, plan_cycle, posture, robot_reach, step_durations
 from robocell.cell.rejection import rejection_reason
 from robocell.cell.scenes import SCENES, ServiceCycle, service_cycle, with_durations
+from robocell.cell.signals import io_dict
 from robocell.errors import RobocellError
 from robocell.view.chain import view_robot
 
@@ -422,6 +423,8 @@ def result_dict(r: CellResult) -> dict[str, Any]:
         "failures": [f.to_dict() for f in plan.failures],
         "phases_ms": r.phases_ms,
         "stations": [],
+        # each robot's digital I/O for the exported programs (robocell.cell.signals)
+        "io": {rid: io_dict(lc, list(robot.prismatic))},
     }
 
 
@@ -572,12 +575,17 @@ def _move(pm: Any, plan: CellPlan, frames: dict[str, Any], criterion: str = "dur
             for p in pm.points
         ],
         "samples": samples,
+        # the joint law itself, to sample the move at any rate (robocell.export)
+        "law": _law(v, pm.points) if v is not None else None,
         "limits": {
             "q_min": finite(plan.robot.qlim[:, 0]),
             "q_max": finite(plan.robot.qlim[:, 1]),
             "qd_max": _list(plan.vmax),
             "qdd_max": _list(plan.amax),
             "tau_max": finite(plan.tau_max),
+            # the robot file's drive limits (the cell's are these times its fractions)
+            "qd_drive": finite(plan.robot.velocity_limits),
+            "qdd_drive": finite(plan.robot.acceleration_limits),
         },
         "peak_tau": _list(np.abs(v.tau).max(axis=0)) if v else [],
         "rms_tau": _list(np.sqrt((v.tau**2).mean(axis=0))) if v else [],
@@ -592,6 +600,32 @@ def _move(pm: Any, plan: CellPlan, frames: dict[str, Any], criterion: str = "dur
             for x in pm.variants
         ],
     }
+
+
+def _law(v: Any, points: list[Any]) -> dict[str, Any]:
+    """A move's joint law: ``polynomial`` — the spline's knot ``times`` (s) and per segment
+    and joint the coefficients in local time s = t − t_m (lowest power first, rad or m);
+    ``samples`` — a tracked motion known at its samples only (interpolate them: quintic
+    Hermite on q, q̇, q̈). ``point_times``: when the move passes A_H, A_Y, A_П, A_K (s)."""
+    q = np.asarray(v.q)
+    if v.spline is not None:
+        times, values = np.asarray(v.spline.times), np.asarray(v.spline.knots)
+    else:
+        times, values = np.asarray(v.t), q
+    at, k = [], 0
+    for p in points:  # each point at the first knot (sample) nearest it after the last one
+        d = np.linalg.norm(values[k:] - np.asarray(p.q), axis=1)
+        k += int(np.argmin(d))
+        at.append(float(times[k]))
+    law: dict[str, Any] = {"kind": "samples", "point_times": at}
+    if v.spline is not None:
+        law = {
+            "kind": "polynomial",
+            "times": _list(times),
+            "coefficients": [_list(c) for c in v.spline.coefficients()],
+            "point_times": at,
+        }
+    return law
 
 
 def fitness(r: CellResult) -> dict[str, Any]:
