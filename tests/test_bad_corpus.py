@@ -45,7 +45,7 @@ def test_the_corpus_covers_every_file_kind() -> None:
     rows = corpus()
     assert len(rows) >= 200
     kinds = {r["case"].split("/")[0] for r in rows}
-    assert kinds == {"robot", "cell", "design", "petri", "motion", "parallel", "dynamics", "ik"}
+    assert kinds == {"robot", "cell", "design", "petri", "motion", "parallel", "dynamics", "ik", "export"}
     suffixes = {Path(r["case"]).suffix for r in rows}
     assert {".yaml", ".json", ".csv", ".urdf", ".pnml"} <= suffixes
 

@@ -44,6 +44,17 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     o.add_argument("--max-seconds", type=float, default=10.0, help="bound of the search (default 10 s)")
     o.add_argument("--json", action="store_true")
     o.set_defaults(func=optimize)
+    e = cs.add_parser(
+        "export",
+        help="the planned cycle as joint targets (csv, json), ROS trajectories or robot programs "
+        "(urscript, rapid, krl) from a `cell run` result directory",
+    )
+    e.add_argument("result", metavar="RESULT_DIR", help="the --out directory of `robocell cell run`")
+    e.add_argument("--format", required=True, metavar="FORMAT", help="csv, json, ros, urscript, rapid or krl")
+    e.add_argument("--out", metavar="DIR", help="where to write (default RESULT_DIR/export-FORMAT)")
+    e.add_argument("--rate", type=float, default=100.0, metavar="HZ", help="sampling rate (csv, json, ros)")
+    e.add_argument("--force", action="store_true", help="replace existing files")
+    e.set_defaults(func=export)
     from robocell.cli.design import register_cell_action
 
     register_cell_action(cs)  # `cell design`: the layout design search (robocell.design)
@@ -98,6 +109,15 @@ def optimize(args: argparse.Namespace) -> int:
     for line in optimize_lines(res, args.top):
         print(line)
     return 0 if so is not None and so.cycle_time is not None else 1
+
+
+def export(args: argparse.Namespace) -> int:
+    from robocell.export import export_cell
+
+    out = Path(args.out) if args.out else Path(args.result) / f"export-{args.format}"
+    for p in export_cell(args.result, args.format, out, rate=args.rate, force=args.force):
+        print(p)
+    return 0
 
 
 __all__ = ["register"]
