@@ -31,9 +31,22 @@ PACKAGES = (
     "robocell.parallel",
     "robocell.dynamics",
     "robocell.ik",
+    "robocell.export",
 )
 #: Entry points that take no input worth fuzzing or that write files/plots.
-SKIP = {"plot", "show", "save", "write_csv", "animate", "to_svg", "write_report", "render_html"}
+SKIP = {
+    "plot",
+    "show",
+    "save",
+    "write_csv",
+    "animate",
+    "to_svg",
+    "write_report",
+    "render_html",
+    "write_program",
+    "write_joint_targets",
+    "export_cell",
+}
 
 
 def _instances() -> dict[type, Any]:

@@ -47,7 +47,7 @@ from typing import Any
 import numpy as np
 
 from robocell.errors import InputError
-from robocell.export.result import robot_ids, station
+from robocell.export.result import load_result, robot_ids, station
 
 POINTS = ("A_Y", "A_P", "A_K")
 
@@ -189,8 +189,10 @@ def synchronised_move(
     return lead, 0.5 * (a * duration - math.sqrt(disc)), a, duration
 
 
-def cycle_programs(d: dict[str, Any]) -> dict[str, CycleProgram]:
-    """Robot id → its cycle program, from a checked result dict (robocell.export.result)."""
+def cycle_programs(result: Any) -> dict[str, CycleProgram]:
+    """Robot id → its cycle program, of a result directory, result.json, its dict or a
+    plan_cell result (robocell.export.result.load_result)."""
+    d = load_result(result)
     return {rid: cycle_program(d, rid) for rid in robot_ids(d)}
 
 
