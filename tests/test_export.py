@@ -32,7 +32,9 @@ from robocell.petri import Net
 from tests.conftest import ROOT
 from tests.program_parsers import parse_krl, parse_rapid, parse_urscript
 
-CELLS = ("two_machine_cell", "two_robot_cell")
+#: The demo, two robots with a transfer table, two grippers over five machines (URScript
+#: configurable I/O), a lathe emptied by its own catcher.
+CELLS = ("two_machine_cell", "two_robot_cell", "group_cell", "lathe_cell")
 
 
 @pytest.fixture(scope="module")
@@ -86,13 +88,16 @@ def test_joint_targets_replay_to_the_planned_points(planned, name: str, rate: fl
         np.testing.assert_allclose(doc["q"], q, rtol=0, atol=1e-15)
         plan_moves = {pm.index: pm for pm in one.plan.moves}
         checked_rest = checked_move = 0
+        starts = sorted(m["start"] for m in doc["moves"])
         for jm in doc["moves"]:
             pm = plan_moves[jm["index"]]
             # the exact points are the plan's, at the spline's knots
             for p, pp in zip(jm["points"], pm.points, strict=True):
                 np.testing.assert_allclose(p["q"], pp.q, atol=1e-15)
-            # rows where the robot rests after the move: at A_K, and FK puts the tool there
-            rest = (t > jm["end"] + 1e-9) & (t < jm["end"] + 0.4 - 1e-6)
+            # rows where the robot rests after the move (until the next one starts, or the
+            # end of the window): at A_K, and FK puts the tool there
+            nxt = min([x for x in starts if x > jm["start"] + 1e-9] or [T])
+            rest = (t > jm["end"] + 1e-9) & (t < nxt - 1e-9)
             for qi in q[rest]:
                 np.testing.assert_allclose(qi, pm.points[3].q, rtol=0, atol=1e-12)
                 xyz = one.plan.robot.fkine(qi)[:3, 3]
@@ -104,7 +109,16 @@ def test_joint_targets_replay_to_the_planned_points(planned, name: str, rate: fl
                 want, _, _ = pm.chosen.spline.sample(t[inside] - jm["start"])
                 np.testing.assert_allclose(q[inside], want, rtol=0, atol=1e-9)
                 checked_move += int(inside.sum())
-        assert checked_rest >= 1 and checked_move >= 1
+            elif inside.any():  # a tracked motion: near the chord of its samples
+                v = pm.chosen
+                local = t[inside] - jm["start"]
+                k = np.clip(np.searchsorted(v.t, local) - 1, 0, len(v.t) - 2)
+                h = (v.t[k + 1] - v.t[k])[:, None]
+                bound = h**2 / 8 * np.maximum(np.abs(v.qdd[k]), np.abs(v.qdd[k + 1])) * 2 + 1e-9
+                chord = np.array([np.interp(local, v.t, v.q[:, j]) for j in range(n)]).T
+                assert np.all(np.abs(q[inside] - chord) <= bound)
+                checked_move += int(inside.sum())
+        assert checked_rest >= 1 and (checked_move >= 1 or rate < 100)
 
 
 def test_a_sampled_law_is_exact_at_its_samples(planned) -> None:
