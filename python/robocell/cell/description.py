@@ -1,11 +1,11 @@
-"""The cell file (issue 8 §1): one schema, YAML or JSON, errors located like the robot files.
+"""The cell file: one schema, YAML or JSON, errors located like the robot files.
 
 The schema is these pydantic models (``schema/cell.schema.json`` is generated from them).
 Files are parsed by the Rust document reader, which records the line and column of every
 field path; a validation error is reported at the position of its path, with pydantic's
 description of what would be valid.
 
-Frames and units (spec §12): the **cell frame** is the inertial frame of the layout (Z up).
+Frames and units (textbook §12): the **cell frame** is the inertial frame of the layout (Z up).
 Each piece of equipment has its frame: Z up, X toward its front face, Y from machine j
 toward machine j+1 along the process. Lengths are in the file's ``units.length``, angles
 in ``units.angle`` (default mm and deg), masses kg, times s. Internally everything is SI.
@@ -519,6 +519,8 @@ def _check_devices(lc: LoadedCell) -> None:
                     f"{where} machine of the route (the part {'leaves' if pos else 'enters'} "
                     f"the cell through it); the route is {', '.join(c.route)}",
                 )
+
+
 def _check_places(lc: LoadedCell) -> None:
     """Two pieces of equipment cannot stand at the same place (same frame origin)."""
     seen: dict[tuple[float, float, float], int] = {}

@@ -1,5 +1,5 @@
 """Several robots linked by transfer positions: the whole cell's Petri net, its
-verification and its cycle time (issue 8 §1–§4 for cells with ``robots:``).
+verification and its cycle time (cells with ``robots:``, textbook §13.1).
 
 **Net.** Each station (:mod:`robocell.cell.stations`) has its timed net
 (:func:`robocell.cell.logic.cell_net`). The cell's net is their union, with the robot

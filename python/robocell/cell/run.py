@@ -1,4 +1,4 @@
-"""The cell pipeline (issue 8): cell file → plan → verification → timing → report.
+"""The cell pipeline: cell file → plan → verification → timing → report.
 
 ``plan_cell`` does the work and returns a :class:`CellResult`; ``run_cell`` also writes
 the report directory. Every stage reports its wall time in ``phases_ms``; the planner's

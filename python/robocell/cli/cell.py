@@ -1,4 +1,4 @@
-"""``robocell cell run`` and ``robocell cell check`` (issue 8)."""
+"""``robocell cell run``, ``check``, ``optimize`` and ``export``."""
 
 from __future__ import annotations
 
