@@ -459,3 +459,36 @@ def test_urscript_refuses_a_number_it_cannot_address(planned) -> None:
     d["io"]["R1"]["signals"][0]["index"] = 16
     with pytest.raises(InputError, match="standard digital I/O 0–7 and configurable 8–15"):
         program_texts(d, "urscript")
+
+
+def test_io_defaults_fill_the_free_numbers_in_table_order(tmp_path) -> None:
+    from robocell.cell import load_cell
+    from robocell.cell.signals import resolve_io
+
+    src = (ROOT / "examples/cells/two_machine_cell.yaml").read_text(encoding="utf-8")
+    plain = {
+        s.key: (s.name, s.index)
+        for s in resolve_io(load_cell(ROOT / "examples/cells/two_machine_cell.yaml").cell)
+    }
+    assert plain == {
+        "TO1.done": ("di_TO1_done", 1),
+        "TO1.free": ("di_TO1_free", 2),
+        "TO2.done": ("di_TO2_done", 3),
+        "TO2.free": ("di_TO2_free", 4),
+        "G1.close": ("do_G1_close", 1),
+        "TO1.start": ("do_TO1_start", 2),
+        "TO2.start": ("do_TO2_start", 3),
+    }
+    # a number the file takes is skipped by the defaults; a name alone keeps its default number
+    block = "  io: {inputs: {TO2.done: 1, TO1.free: diMill1Free}}\n"
+    cell = tmp_path / "cell.yaml"
+    cell.write_text(
+        src.replace("  default_acceleration: 8", block + "  default_acceleration: 8", 1), encoding="utf-8"
+    )
+    got = {s.key: (s.name, s.index) for s in resolve_io(load_cell(cell).cell) if s.direction == "in"}
+    assert got == {
+        "TO1.done": ("di_TO1_done", 2),
+        "TO1.free": ("diMill1Free", 3),
+        "TO2.done": ("di_TO2_done", 1),
+        "TO2.free": ("di_TO2_free", 4),
+    }

@@ -48,8 +48,8 @@ def percentages(prog: CycleProgram, x: JointMove, start: tuple[float, ...]) -> t
     for peak, ref, what in ((x.v * scale, prog.vdrive, prog.vmax), (x.a * scale, prog.adrive, prog.amax)):
         pct = []
         for j, p in enumerate(peak):
-            r = ref[j] if ref[j] is not None else what[j]
-            v = 100.0 * float(p) / float(r)
+            r = ref[j]
+            v = 100.0 * float(p) / float(r if r is not None else what[j])
             if v > 100.0 + 1e-9:
                 raise InputError(
                     f"KRL: {x.words}: axis {j + 1} needs {v:.1f} % of its limit; KRL's $VEL_AXIS/$ACC_AXIS "

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from robocell.errors import InputError
 
@@ -63,16 +63,16 @@ class MoveLaw:
             raise InputError(f"{where}: {len(coef)} polynomial segments for {len(times)} knot times")
         return cls(float(times[-1] - times[0]), times, coef, q, qd, qdd, point_times)
 
-    def sample(self, t: Array) -> tuple[Array, Array, Array]:
+    def sample(self, t: ArrayLike) -> tuple[Array, Array, Array]:
         """(q, q̇, q̈) at times ``t`` (clamped to [0, duration]), each (len(t), n)."""
-        t = np.clip(np.asarray(t, dtype=float), self.times[0], self.times[-1])
-        k = np.clip(np.searchsorted(self.times, t, side="right") - 1, 0, len(self.times) - 2)
+        tt: Array = np.clip(np.asarray(t, dtype=float), self.times[0], self.times[-1])
+        k = np.clip(np.searchsorted(self.times, tt, side="right") - 1, 0, len(self.times) - 2)
         if self.coefficients is not None:
-            return _polynomial(self.coefficients, self.times, k, t)
-        return _hermite(self.times, self.q, self.qd, self.qdd, k, t)
+            return _polynomial(self.coefficients, self.times, k, tt)
+        return _hermite(self.times, self.q, self.qd, self.qdd, k, tt)
 
 
-def _polynomial(coef: list[Array], times: Array, k: Array, t: Array) -> tuple[Array, ...]:
+def _polynomial(coef: list[Array], times: Array, k: NDArray[Any], t: Array) -> tuple[Array, Array, Array]:
     n = coef[0].shape[0]
     q, qd, qdd = (np.zeros((len(t), n)) for _ in range(3))
     for i, (seg, ti) in enumerate(zip(k, t, strict=True)):
@@ -85,7 +85,9 @@ def _polynomial(coef: list[Array], times: Array, k: Array, t: Array) -> tuple[Ar
     return q, qd, qdd
 
 
-def _hermite(times: Array, q: Array, qd: Array, qdd: Array, k: Array, t: Array) -> tuple[Array, ...]:
+def _hermite(
+    times: Array, q: Array, qd: Array, qdd: Array, k: NDArray[Any], t: Array
+) -> tuple[Array, Array, Array]:
     """Quintic Hermite interpolation: the polynomial of degree 5 with the samples' q, q̇,
     q̈ at both ends of each interval (exact at the samples, C² across them)."""
     h = (times[k + 1] - times[k])[:, None]
