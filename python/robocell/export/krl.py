@@ -91,6 +91,14 @@ def krl(prog: CycleProgram) -> tuple[str, str]:
     dat.append("ENDDAT")
     src = [f"DEF {name}( )"]
     src += [f"  ; {x}" for x in header_lines(prog, "deg", "KRL")]
+    for what, ref in (("speed", prog.vdrive), ("acceleration", prog.adrive)):
+        missing = [str(j + 1) for j, r in enumerate(ref) if r is None]
+        if missing:
+            var = "$VEL_AXIS" if what == "speed" else "$ACC_AXIS"
+            src.append(
+                f"  ; axes {', '.join(missing)}: the robot file gives no {what} limit; their {var} "
+                "are % of the plan's limit — match the machine data"
+            )
     src += [f"  SIGNAL {s.name} {'$IN' if s.direction == 'in' else '$OUT'}[{s.index}]" for s in prog.signals]
     bad = [s for s in prog.signals if s.index < 1]
     if bad:
