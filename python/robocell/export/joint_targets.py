@@ -94,14 +94,17 @@ def sample(d: dict[str, Any], rid: str, rate: float) -> dict[str, Any]:
     q, qd, qdd = np.zeros((count, n)), np.zeros((count, n)), np.zeros((count, n))
     labels = [""] * count
     starts = np.array([s.start for s in segs])
-    for i, ti in enumerate(t):
-        s = segs[int(np.searchsorted(starts, ti, side="right") - 1)]
-        labels[i] = s.label
-        if s.law is None:
-            q[i] = s.q
+    which = np.searchsorted(starts, t, side="right") - 1
+    for k, s in enumerate(segs):
+        rows = np.flatnonzero(which == k)
+        if not len(rows):
             continue
-        a, b, c = s.law.sample([s.offset + ti - s.start])
-        q[i], qd[i], qdd[i] = a[0], b[0], c[0]
+        for i in rows:
+            labels[i] = s.label
+        if s.law is None:
+            q[rows] = s.q
+            continue
+        q[rows], qd[rows], qdd[rows] = s.law.sample(s.offset + t[rows] - s.start)
     return {"t": t, "q": q, "qd": qd, "qdd": qdd, "activity": labels, "segments": segs}
 
 

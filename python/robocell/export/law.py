@@ -75,13 +75,15 @@ class MoveLaw:
 def _polynomial(coef: list[Array], times: Array, k: NDArray[Any], t: Array) -> tuple[Array, Array, Array]:
     n = coef[0].shape[0]
     q, qd, qdd = (np.zeros((len(t), n)) for _ in range(3))
-    for i, (seg, ti) in enumerate(zip(k, t, strict=True)):
-        c = coef[seg]  # (n, degree+1)
-        s = ti - times[seg]
+    for seg in np.unique(k):
+        rows = k == seg
+        c = coef[seg]  # (n, degree+1), lowest power first
+        s = (t[rows] - times[seg])[:, None]
         p = np.arange(c.shape[1])
-        q[i] = c @ s**p
-        qd[i] = c[:, 1:] @ (p[1:] * s ** (p[1:] - 1))
-        qdd[i] = c[:, 2:] @ (p[2:] * (p[2:] - 1) * s ** (p[2:] - 2)) if c.shape[1] > 2 else 0.0
+        q[rows] = (s**p) @ c.T
+        qd[rows] = (p[1:] * s ** (p[1:] - 1)) @ c[:, 1:].T
+        if c.shape[1] > 2:
+            qdd[rows] = (p[2:] * (p[2:] - 1) * s ** (p[2:] - 2)) @ c[:, 2:].T
     return q, qd, qdd
 
 
