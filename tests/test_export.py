@@ -492,3 +492,21 @@ def test_io_defaults_fill_the_free_numbers_in_table_order(tmp_path) -> None:
         "TO2.done": ("di_TO2_done", 1),
         "TO2.free": ("di_TO2_free", 4),
     }
+
+
+def test_a_one_cycle_timing_window_exports_the_same_targets(planned, tmp_path) -> None:
+    """With ``cycles_shown: 1`` the timing diagram's bars are cut at the window's ends; the
+    joint targets are those of the two-cycle window."""
+    src = (ROOT / "examples/cells/two_robot_cell.yaml").read_text(encoding="utf-8")
+    cell = tmp_path / "cell.yaml"
+    cell.write_text(src + "\ncycles_shown: 1\n", encoding="utf-8")
+    one = program_texts(plan_cell(cell), "csv", 20.0)
+    two = program_texts(planned["two_robot_cell"][1], "csv", 20.0)
+    for rid in ("R1", "R2"):
+        a = np.array(
+            [[float(v) for v in row[:-1]] for row in list(csv.reader(io.StringIO(one[f"{rid}.csv"])))[1:]]
+        )
+        b = np.array(
+            [[float(v) for v in row[:-1]] for row in list(csv.reader(io.StringIO(two[f"{rid}.csv"])))[1:]]
+        )
+        np.testing.assert_allclose(a, b, rtol=0, atol=1e-9)

@@ -61,6 +61,8 @@ def timeline(d: dict[str, Any], rid: str) -> list[Segment]:
     gantt = [g for g in d["timing"]["gantt"] if g["resource"] in (row, "robot") and g["start"] < T - 1e-9]
     if not gantt:
         raise InputError(f"result: the timing diagram has no row `{row}`")
+    window = d["timing"].get("gantt_window") or [0.0, float("inf")]
+    length = float(window[1]) - float(window[0])
     out = []
     for g in sorted(gantt, key=lambda g: g["start"]):
         start, end, step = float(g["start"]), min(float(g["end"]), T), int(g["step"])
@@ -70,7 +72,8 @@ def timeline(d: dict[str, Any], rid: str) -> list[Segment]:
             shown = float(g["end"]) - start
             # a move cut at the window's start began before it
             offset = law.duration - shown if start <= 1e-9 and shown < law.duration - 1e-6 else 0.0
-            if abs(shown + offset - law.duration) > 1e-6 * max(1.0, law.duration):
+            cut_at_end = abs(float(g["end"]) - length) <= 1e-9 * max(1.0, length)
+            if not cut_at_end and abs(shown + offset - law.duration) > 1e-6 * max(1.0, law.duration):
                 raise InputError(
                     f"result: move {step} of robot {rid} lasts {law.duration:.6f} s but its timing-diagram "
                     f"bar {shown:.6f} s"
