@@ -230,22 +230,9 @@ def cycle_program(d: dict[str, Any], rid: str) -> CycleProgram:
         items: list[Item] = []
         items += _conditions(t, places, kinds, signals)
         if k in moves:
-            m = moves[k]
-            at = (m.get("law") or {}).get("point_times") or [0.0, 0.0, 0.0, 0.0]
-            for i, name in enumerate(POINTS):
-                target = tuple(float(x) for x in _point(m, name)["q"])
-                dq = np.asarray(target) - np.asarray(q_now)
-                if np.max(np.abs(dq)) <= 1e-12:
-                    continue
-                planned = float(at[i + 1] - at[i])
-                lead, v, a, dur = synchronised_move(dq, vmax, amax, planned)
-                if dur > planned + 1e-9:
-                    slower.append(dur - planned)
-                how = "loaded" if m["loaded"] else "empty"
-                words = f"move {k} {m['source']} → {m['target']} ({how}): to {name}"
-                xyz = tuple(float(c) for c in _point(m, name)["xyz"])
-                items.append(JointMove(k, name, target, v, a, dur, lead, words, xyz))
-                q_now = target
+            moved = _joint_moves(moves[k], q_now, vmax, amax, slower)
+            items += moved
+            q_now = moved[-1].q if moved else q_now
         elif k in ops:
             items += _gripper(ops[k], signals)
         else:
@@ -278,6 +265,30 @@ def cycle_program(d: dict[str, Any], rid: str) -> CycleProgram:
         if slower
         else [],
     )
+
+
+def _joint_moves(
+    m: dict[str, Any], q_now: tuple[float, ...], vmax: np.ndarray, amax: np.ndarray, slower: list[float]
+) -> list[JointMove]:
+    """The joint moves of a planned move from ``q_now``: to A_Y, A_П, A_K, each taking the
+    plan's time between its points if it can (else its least time, appended to ``slower``)."""
+    at = (m.get("law") or {}).get("point_times") or [0.0, 0.0, 0.0, 0.0]
+    how = "loaded" if m["loaded"] else "empty"
+    out = []
+    for i, name in enumerate(POINTS):
+        target = tuple(float(x) for x in _point(m, name)["q"])
+        dq = np.asarray(target) - np.asarray(q_now)
+        if np.max(np.abs(dq)) <= 1e-12:
+            continue  # already there (a zero safe distance)
+        planned = float(at[i + 1] - at[i])
+        lead, v, a, dur = synchronised_move(dq, vmax, amax, planned)
+        if dur > planned + 1e-9:
+            slower.append(dur - planned)
+        words = f"move {m['index']} {m['source']} → {m['target']} ({how}): to {name}"
+        xyz = tuple(float(c) for c in _point(m, name)["xyz"])
+        out.append(JointMove(int(m["index"]), name, target, v, a, dur, lead, words, xyz))
+        q_now = target
+    return out
 
 
 def _point(move: dict[str, Any], name: str) -> dict[str, Any]:

@@ -25,7 +25,7 @@ from numpy.typing import NDArray
 
 from robocell.errors import InputError
 from robocell.export.law import MoveLaw
-from robocell.export.result import robot_ids, station
+from robocell.export.result import station
 
 Array = NDArray[np.float64]
 #: Highest sampling rate (Hz): 1 kHz is above any controller's interpolation cycle.
@@ -166,10 +166,6 @@ def to_json(d: dict[str, Any], rid: str, rate: float) -> str:
         "moves": moves,
     }
     return json.dumps(doc, indent=1, ensure_ascii=False) + "\n"
-
-
-def robots(d: dict[str, Any]) -> list[str]:
-    return robot_ids(d)
 
 
 __all__ = ["Segment", "sample", "timeline", "to_csv", "to_json"]
