@@ -30,11 +30,11 @@ from robocell.export import FORMATS, export_cell, program_texts, write_joint_tar
 from robocell.petri import Net
 
 from tests.conftest import ROOT
-from tests.program_parsers import parse_krl, parse_rapid, parse_urscript
+from tests.program_parsers import Program, _fold_pulses, parse_krl, parse_rapid, parse_urscript
 
 #: The demo, two robots with a transfer table, two grippers over five machines (URScript
-#: configurable I/O), a lathe emptied by its own catcher.
-CELLS = ("two_machine_cell", "two_robot_cell", "group_cell", "lathe_cell")
+#: configurable I/O), a lathe emptied by its own catcher, a gripper change at a tool stand.
+CELLS = ("two_machine_cell", "two_robot_cell", "group_cell", "lathe_cell", "gripper_change_cell")
 
 
 @pytest.fixture(scope="module")
@@ -222,8 +222,12 @@ def expected_cycle(d: dict[str, Any], rid: str) -> tuple[list[str], list[tuple[A
             events.append(("move",))
         else:
             op = ops[k]
-            events.append(("set", sig[f"{op['gripper']}.close"], op["action"] in ("take", "unload")))
-            events.append(("dwell", op["duration"]))
+            if op["action"] == "change":  # the tool changer uncouples, the stand presents the other
+                release = sig[f"{op['equipment']}.release"]
+                events += [("set", release, True), ("dwell", op["duration"]), ("set", release, False)]
+            else:
+                events.append(("set", sig[f"{op['gripper']}.close"], op["action"] in ("take", "unload")))
+                events.append(("dwell", op["duration"]))
         for pid in t["outputs"]:
             mod = _module(places, pid)
             if mod.endswith(" zone") and pid not in t["inputs"]:
@@ -329,7 +333,10 @@ def test_programs_follow_the_plan_and_the_verified_net(planned, name: str, langu
         order, events, targets = expected_cycle(d, rid)
         # the program's order is the net's verified firing order
         assert order == simulated_order(d, rid)
-        assert _collapse_parsed(prog.loop) == _collapse(_as(events, ref))
+        want = _collapse(_as(events, ref))
+        if language == "urscript":  # no pulse instruction: on, sleep, off reads as a pulse
+            want = _fold_pulses(Program(stem, [], want)).loop
+        assert _collapse_parsed(prog.loop) == want
         moves = _moves_in(prog.loop)
         assert len(moves) == len(targets)
         for mv, q in zip(moves, targets, strict=True):

@@ -16,6 +16,8 @@ transfer_table      ``holds`` (a part), ``free`` (room),         ``request`` (th
                     ``granted`` (the zone is the robot's)         asks for the zone)
 storage             ``holds``, ``free``                          —
 input/output store  ``ready`` (a blank / room; only if given)    —
+tool_stand          —                                           ``release`` (the arm's
+                                                                tool changer uncouples)
 ==================  ==========================================  =========================
 
 A signal is written as its number (``3``), its name (``diTO1Done``) or both
@@ -48,7 +50,7 @@ SIGNALS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "input_store": (("ready",), ()),
     "output_store": (("ready",), ()),
     "conveyor": (("ready",), ()),
-    "tool_stand": ((), ()),
+    "tool_stand": ((), ("release",)),
 }
 #: Signals that exist only when the cell file gives them.
 OPTIONAL = {"open", "ready"}

@@ -21,7 +21,10 @@ respect (§16.2: the machines', transfer positions' and storage positions' place
 - an output place ``M_working`` (the load starts the machine) → pulse ``M.start``.
 
 The gripper closes at a take or unload and opens at a put or load (``G.close``, and
-``G.open`` for a second valve), then the program dwells the gripper's close/open time.
+``G.open`` for a second valve), then the program dwells the gripper's close/open time. A
+gripper change at a tool stand (§9) is, as the plan models it, one operation at the
+stand's point: ``TS.release`` on (the arm's tool changer uncouples the gripper on the
+arm), the change time, ``TS.release`` off (it couples the other one).
 
 **Moves.** A planned move passes A_H → A_Y → A_П → A_K (§15); the program makes three
 joint moves, to A_Y, A_П and A_K, each stopping at its target, so the part leaves and
@@ -208,11 +211,6 @@ def cycle_program(d: dict[str, Any], rid: str) -> CycleProgram:
     ops = {o["index"]: o for o in d["operations"] if o.get("robot", rid) == rid}
     if not moves:
         raise InputError(f"result: robot {rid} has no moves")
-    if any(o["action"] == "change" for o in ops.values()):
-        raise InputError(
-            f"robot {rid}: the cycle changes grippers at a tool stand; robocell does not export "
-            "tool changes to robot programs yet (the joint targets and ROS trajectories it does)"
-        )
     kinds = {e["id"]: e["kind"] for e in d["layout"]["equipment"]}
     net = d["petri"]
     places = {p["id"]: p for p in net["places"]}
@@ -382,7 +380,22 @@ def _effects(
     return out
 
 
+def _change(op: dict[str, Any], signals: dict[str, Signal]) -> list[Item]:
+    """A gripper change at the stand, as the plan models it (one point, ``change_time``):
+    the arm's tool changer uncouples the gripper on the arm into the stand, the stand
+    presents the other one during the change time, the changer couples it."""
+    ts, g = op["equipment"], op["gripper"]
+    release = _need(signals, f"{ts}.release", f"the tool changer at {ts}")
+    return [
+        SetOutput(release, True, f"change to {g}: uncouple the gripper on the arm"),
+        Dwell(float(op["duration"]), f"the stand {ts} presents {g}"),
+        SetOutput(release, False, f"couple {g}"),
+    ]
+
+
 def _gripper(op: dict[str, Any], signals: dict[str, Signal]) -> list[Item]:
+    if op["action"] == "change":
+        return _change(op, signals)
     g = op["gripper"]
     close = op["action"] in ("take", "unload")
     what = f"{op['action']} {op['equipment']}: {'close' if close else 'open'} {g}"
@@ -415,7 +428,7 @@ def _initial(
         if second is not None:
             out.append(SetOutput(second, not closed, why))
     for s in signals.values():
-        if s.direction == "out" and s.key.split(".")[1] in ("request", "start"):
+        if s.direction == "out" and s.key.split(".")[1] in ("request", "start", "release"):
             out.append(SetOutput(s, False, "off at the start"))
     return out
 
