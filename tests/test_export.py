@@ -517,3 +517,21 @@ def test_a_one_cycle_timing_window_exports_the_same_targets(planned, tmp_path) -
             [[float(v) for v in row[:-1]] for row in list(csv.reader(io.StringIO(two[f"{rid}.csv"])))[1:]]
         )
         np.testing.assert_allclose(a, b, rtol=0, atol=1e-9)
+
+
+def test_each_language_refuses_a_robot_it_cannot_drive(planned) -> None:
+    """URScript drives 6R arms only; RAPID and KRL at most six axes."""
+    from robocell.export import krl, rapid, urscript
+    from robocell.export.cycle import cycle_programs
+
+    prog = cycle_programs(planned["two_machine_cell"][1])["R1"]
+    prog.prismatic = [False] * 5 + [True]
+    with pytest.raises(InputError, match="six revolute joints"):
+        urscript.urscript(prog)
+    seven = cycle_programs(planned["two_machine_cell"][1])["R1"]
+    seven.start = (*seven.start, 0.0)
+    seven.prismatic, seven.joint_sign, seven.joint_offset = [False] * 7, [1] * 7, [0.0] * 7
+    with pytest.raises(InputError, match="robax has 6"):
+        rapid.rapid(seven)
+    with pytest.raises(InputError, match="A1…A6"):
+        krl.krl(seven)

@@ -46,8 +46,12 @@ def _q(values: list[float]) -> str:
 
 def urscript(prog: CycleProgram) -> str:
     """The cycle program as a URScript program (see the module docstring)."""
-    if any(prog.prismatic):
-        raise InputError(f"URScript: robot {prog.robot} has a prismatic joint; UR arms are revolute (6R)")
+    if any(prog.prismatic) or len(prog.prismatic) != 6:
+        raise InputError(
+            f"URScript: robot {prog.robot} ({prog.model}) has {len(prog.prismatic)} joints"
+            + (", some prismatic" if any(prog.prismatic) else "")
+            + "; URScript's joint positions are those of a UR arm's six revolute joints"
+        )
     name = "robocell_" + re.sub(r"[^A-Za-z0-9_]", "_", prog.robot)
     lines = [f"# {x}" for x in header_lines(prog, "rad", "URScript")]
     lines += [f"def {name}():"]
