@@ -118,12 +118,9 @@ def to_csv(d: dict[str, Any], rid: str, rate: float) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(["t"] + [f"{k}.{j}" for k in ("q", "qd", "qdd") for j in names] + ["activity"])
-    for i, ti in enumerate(s["t"]):
-        w.writerow(
-            [repr(float(ti))]
-            + [repr(float(v)) for k in ("q", "qd", "qdd") for v in s[k][i]]
-            + [s["activity"][i]]
-        )
+    table = np.hstack([s["t"][:, None], s["q"], s["qd"], s["qdd"]]).tolist()
+    # csv writes a float as its repr: the shortest text that reads back to the same double
+    w.writerows(row + [label] for row, label in zip(table, s["activity"], strict=True))
     return buf.getvalue()
 
 
