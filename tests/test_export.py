@@ -535,3 +535,17 @@ def test_each_language_refuses_a_robot_it_cannot_drive(planned) -> None:
         rapid.rapid(seven)
     with pytest.raises(InputError, match="A1…A6"):
         krl.krl(seven)
+
+
+def test_a_malformed_result_is_located_at_its_line_and_field(result_dirs, tmp_path, capsys) -> None:
+    text = (result_dirs["two_machine_cell"] / "result.json").read_text(encoding="utf-8")
+    d = json.loads(text)
+    d["moves"][2]["law"]["kind"] = "spline"
+    bad = tmp_path / "result.json"
+    bad.write_text(json.dumps(d, indent=1), encoding="utf-8")
+    line = next(i for i, s in enumerate(bad.read_text().splitlines(), 1) if '"spline"' in s)
+    assert main(["cell", "export", str(tmp_path), "--format", "urscript"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1
+    assert f"result.json:{line}:" in err[0] and "at `moves[2].law.kind`" in err[0], err[0]
+    assert "'polynomial' or 'samples'" in err[0]
