@@ -32,6 +32,10 @@ CASES: list[tuple[list[str], str]] = [
     ),
     (["cell", "check", H.format("cell", "alias_bomb.yaml")], "more than 4000000 values"),
     (["cell", "run", H.format("cell", "deep_block.yaml"), "--out", "{tmp}"], "nested more than 128"),
+    (
+        ["cell", "export", H.format("export", "deep_flow.json"), "--format", "json", "--out", "{tmp}"],
+        "nested too deeply",
+    ),
     (["petri", "analyze", H.format("petri", "deep_pages.pnml")], "nested more than 128"),
     (["petri", "show", H.format("petri", "alias_bomb.yaml")], "more than 4000000 values"),
     (["petri", "simulate", H.format("petri", "doctype_bomb.pnml"), "--fire", "t"], "DTD"),
