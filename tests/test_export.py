@@ -441,6 +441,11 @@ def test_python_writers(planned, tmp_path) -> None:
     r, _ = planned["two_machine_cell"]
     paths = write_program(r, "krl", tmp_path / "cell")
     assert [p.name for p in paths] == ["cell.src", "cell.dat"]
+    # KUKA wants the program named as its files
+    src, dat = (p.read_text(encoding="utf-8") for p in paths)
+    assert parse_krl(src, dat).name == "cell"
+    with pytest.raises(InputError, match="not a KRL name"):
+        write_program(r, "krl", tmp_path / "my cell")
     with pytest.raises(InputError, match="exists"):
         write_program(r, "krl", tmp_path / "cell")
     p = write_joint_targets(r, "csv", tmp_path / "q.csv", rate=5)

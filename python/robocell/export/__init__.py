@@ -115,11 +115,11 @@ def write_program(
         raise InputError(f"no robot `{str(rid)[:40]}` in the cell; its robots: {', '.join(ids)}")
     texts = {k: v for k, v in program_texts(d, language).items() if k.startswith(f"robocell_{rid}.")}
     p = Path(path)
-    if language == "krl":
-        files = {
-            p.with_suffix(".src"): texts[f"robocell_{rid}.src"],
-            p.with_suffix(".dat"): texts[f"robocell_{rid}.dat"],
-        }
+    if language == "krl":  # KUKA wants the program named as its files
+        from robocell.export import krl
+
+        src, dat = krl.krl(cycle_program(d, rid), name=p.with_suffix("").name)
+        files = {p.with_suffix(".src"): src, p.with_suffix(".dat"): dat}
     else:
         files = {p: next(iter(texts.values()))}
     return _write(files, force)

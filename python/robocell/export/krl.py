@@ -60,11 +60,15 @@ def percentages(prog: CycleProgram, x: JointMove, start: tuple[float, ...]) -> t
     return out[0], out[1]
 
 
-def krl(prog: CycleProgram) -> tuple[str, str]:
-    """The cycle program as KRL: (the .src text, the .dat text)."""
-    name = "robocell_" + re.sub(r"[^A-Za-z0-9_]", "_", prog.robot)
-    if len(name) > 24:
-        raise InputError(f"KRL: the program name {name} is longer than KRL's 24 characters")
+def krl(prog: CycleProgram, name: str | None = None) -> tuple[str, str]:
+    """The cycle program as KRL: (the .src text, the .dat text). ``name``: the program's
+    name, which KUKA wants equal to the files' name (default ``robocell_<robot>``)."""
+    name = name or "robocell_" + re.sub(r"[^A-Za-z0-9_]", "_", prog.robot)
+    if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]{0,23}", name):
+        raise InputError(
+            f"KRL: the program name `{name[:40]}` (the file's name) is not a KRL name: a letter or _, "
+            "then letters, digits or _, at most 24 characters"
+        )
     dat = [f"DEFDAT {name}", f"  DECL AXIS XRC_START={_axis(prog, prog.start)}"]
     body: list[str] = []
     here, k = prog.start, 0
