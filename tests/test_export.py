@@ -554,3 +554,40 @@ def test_a_malformed_result_is_located_at_its_line_and_field(result_dirs, tmp_pa
     assert len(err) == 1
     assert f"result.json:{line}:" in err[0] and "at `moves[2].law.kind`" in err[0], err[0]
     assert "'polynomial' or 'samples'" in err[0]
+
+
+@pytest.mark.parametrize("name", CELLS)
+def test_programs_respect_each_elements_own_states(planned, name: str) -> None:
+    """Independent of the net: read back, each program drives every element through its
+    own state machine, around the cycle — a machine is started only right after the robot
+    waited for it to be free, and started at most once before it is waited on again; a
+    gripper closes and opens in turn; a zone is requested, granted, and released before it
+    is requested again."""
+    r, d = planned[name]
+    texts = program_texts(d, "urscript")
+    for rid in r.robots:
+        key = {
+            (("in" if s["direction"] == "in" else "out"), s["index"]): s["key"]
+            for s in d["io"][rid]["signals"]
+        }
+        loop = parse_urscript(texts[f"robocell_{rid}.script"]).loop
+        events = [
+            (e[0], key[e[1]], e[2] if e[0] == "set" else None)
+            for e in loop
+            if e[0] in ("set", "wait", "pulse")
+        ]
+        elements = {k.split(".")[0] for _, k, _ in events}
+        for el in elements:
+            seq = [(kind, k.split(".")[1], v) for kind, k, v in events if k.split(".")[0] == el]
+            n = len(seq)
+            for i, (kind, sig, v) in enumerate(seq):
+                before, after = seq[(i - 1) % n], seq[(i + 1) % n]
+                if kind == "pulse" and sig == "start":  # a machine start
+                    assert before == ("wait", "free", None), (rid, el, seq)
+                    assert after[0] == "wait", (rid, el, seq)
+                if kind == "set" and sig == "close":  # one valve: on and off alternate
+                    assert after[1] != "close" or after[2] != v, (rid, el, seq)
+                if kind == "set" and sig == "request" and v:
+                    assert after == ("wait", "granted", None), (rid, el, seq)
+                    later = [x for x in seq[i + 1 :] + seq[:i] if x[1] == "request"]
+                    assert later[0] == ("set", "request", False), (rid, el, seq)
