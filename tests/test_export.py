@@ -591,3 +591,19 @@ def test_programs_respect_each_elements_own_states(planned, name: str) -> None:
                     assert after == ("wait", "granted", None), (rid, el, seq)
                     later = [x for x in seq[i + 1 :] + seq[:i] if x[1] == "request"]
                     assert later[0] == ("set", "request", False), (rid, el, seq)
+
+
+def test_krl_says_when_a_move_is_slower_than_it_can_express(planned) -> None:
+    """A leading axis below 1 % of its limit cannot be written in KRL (integer %): the move
+    gets 1 % and the program's header says it is faster than planned."""
+    from robocell.export import krl
+    from robocell.export.cycle import cycle_programs
+
+    prog = cycle_programs(planned["two_machine_cell"][1])["R1"]
+    src, _ = krl.krl(prog)
+    assert "faster than planned" not in src
+    prog.vdrive = [v * 1000 if v is not None else None for v in prog.vdrive]  # a huge drive limit
+    src, _ = krl.krl(prog)
+    body = parse_krl(src, krl.krl(prog)[1])
+    assert src.count("faster than planned") == len(_moves_in(body.loop))
+    assert all(set(m[2]["vel"].values()) == {1} for m in _moves_in(body.loop))

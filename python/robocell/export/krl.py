@@ -60,6 +60,14 @@ def percentages(prog: CycleProgram, x: JointMove, start: tuple[float, ...]) -> t
     return out[0], out[1]
 
 
+def below_one_percent(prog: CycleProgram, x: JointMove, start: tuple[float, ...]) -> bool:
+    """Whether the leading joint of ``x`` needs less than KRL's least 1 % of its speed or
+    acceleration limit (then the move is faster than planned; the program says so)."""
+    r_v = prog.vdrive[x.lead] if prog.vdrive[x.lead] is not None else prog.vmax[x.lead]
+    r_a = prog.adrive[x.lead] if prog.adrive[x.lead] is not None else prog.amax[x.lead]
+    return 100.0 * x.v / float(r_v) < 1.0 or 100.0 * x.a / float(r_a) < 1.0
+
+
 def krl(prog: CycleProgram, name: str | None = None) -> tuple[str, str]:
     """The cycle program as KRL: (the .src text, the .dat text). ``name``: the program's
     name, which KUKA wants equal to the files' name (default ``robocell_<robot>``)."""
@@ -72,6 +80,7 @@ def krl(prog: CycleProgram, name: str | None = None) -> tuple[str, str]:
     dat = [f"DEFDAT {name}", f"  DECL AXIS XRC_START={_axis(prog, prog.start)}"]
     body: list[str] = []
     here, k = prog.start, 0
+    fast: list[str] = []
     for step in prog.steps:
         body.append(f"    ; {step.words}")
         for x in step.items:
@@ -80,6 +89,8 @@ def krl(prog: CycleProgram, name: str | None = None) -> tuple[str, str]:
                 tgt = f"XRC_M{x.move}_{k}"
                 dat.append(f"  DECL AXIS {tgt}={_axis(prog, x.q)}")
                 vel, acc = percentages(prog, x, here)
+                if below_one_percent(prog, x, here):
+                    fast.append(x.words)
                 body += [f"    $VEL_AXIS[{i + 1}]={v}" for i, v in enumerate(vel)]
                 body += [f"    $ACC_AXIS[{i + 1}]={v}" for i, v in enumerate(acc)]
                 body.append(f"    PTP {tgt} ; {x.words} ({x.duration:.3f} s planned)")
@@ -95,6 +106,7 @@ def krl(prog: CycleProgram, name: str | None = None) -> tuple[str, str]:
     dat.append("ENDDAT")
     src = [f"DEF {name}( )"]
     src += [f"  ; {x}" for x in header_lines(prog, "deg", "KRL")]
+    src += [f"  ; {w}: below KRL's least 1 % of the leading axis' limit: faster than planned" for w in fast]
     for what, ref in (("speed", prog.vdrive), ("acceleration", prog.adrive)):
         missing = [str(j + 1) for j, r in enumerate(ref) if r is None]
         if missing:
@@ -115,4 +127,4 @@ def krl(prog: CycleProgram, name: str | None = None) -> tuple[str, str]:
     return "\n".join(src), "\n".join(dat) + "\n"
 
 
-__all__ = ["krl", "percentages"]
+__all__ = ["below_one_percent", "krl", "percentages"]
