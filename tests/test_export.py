@@ -607,3 +607,25 @@ def test_krl_says_when_a_move_is_slower_than_it_can_express(planned) -> None:
     body = parse_krl(src, krl.krl(prog)[1])
     assert src.count("faster than planned") == len(_moves_in(body.loop))
     assert all(set(m[2]["vel"].values()) == {1} for m in _moves_in(body.loop))
+
+
+@pytest.mark.parametrize("name", ["two_machine_cell", "two_robot_cell"])
+def test_the_json_export_carries_the_cycle_program(planned, name: str) -> None:
+    _, d = planned[name]
+    texts = program_texts(d, "json", 10.0)
+    for rid in d["io"]:
+        prog = json.loads(texts[f"{rid}.json"])["program"]
+        order, events, targets = expected_cycle(d, rid)
+        assert [s["transition"] for s in prog["steps"]] == order
+        items = [x for s in prog["steps"] for x in s["items"]]
+        moves = [x for x in items if x["kind"] == "move"]
+        np.testing.assert_allclose([m["q"] for m in moves], targets, atol=1e-15)
+        io_events = [
+            (x["kind"], x["signal"], x.get("value")) for x in items if x["kind"] in ("set", "wait", "pulse")
+        ]
+        want = [
+            (e[0], e[1]["key"], e[2] if e[0] == "set" else None)
+            for e in events
+            if e[0] in ("set", "wait", "pulse")
+        ]
+        assert io_events == want

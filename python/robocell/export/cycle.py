@@ -166,6 +166,46 @@ class CycleProgram:
             )
         )
 
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready: the start, the initial outputs and every step with its items
+        (``move``: target q in rad / m, leading joint's v, a, the time; ``set``, ``pulse``,
+        ``wait``: the signal's key, name and number; ``dwell``: seconds)."""
+
+        def item(x: Item) -> dict[str, Any]:
+            if isinstance(x, JointMove):
+                return {
+                    "kind": "move",
+                    "move": x.move,
+                    "point": x.point,
+                    "q": list(x.q),
+                    "v": x.v,
+                    "a": x.a,
+                    "duration": x.duration,
+                    "lead": x.lead,
+                }
+            if isinstance(x, Dwell):
+                return {"kind": "dwell", "seconds": x.seconds, "words": x.words}
+            kind = {SetOutput: "set", PulseOutput: "pulse", WaitInput: "wait"}[type(x)]
+            out = {"kind": kind, "signal": x.signal.key, "name": x.signal.name, "index": x.signal.index}
+            if isinstance(x, SetOutput):
+                out["value"] = x.value
+            if isinstance(x, PulseOutput):
+                out["length"] = x.length
+            return {**out, "words": x.words}
+
+        return {
+            "robot": self.robot,
+            "start": list(self.start),
+            "initial": [item(x) for x in self.initial],
+            "steps": [
+                {"transition": s.transition, "words": s.words, "items": [item(x) for x in s.items]}
+                for s in self.steps
+            ],
+            "program_time": self.program_time,
+            "cycle_time": self.cycle_time,
+            "notes": self.notes,
+        }
+
     def controller_q(self, q: tuple[float, ...]) -> list[float]:
         """Joint values as the controller counts them (sign · q + offset; rad / m)."""
         return [s * v + o for v, s, o in zip(q, self.joint_sign, self.joint_offset, strict=True)]

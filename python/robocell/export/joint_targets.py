@@ -9,7 +9,9 @@ works in a zone or waits it stands at the last move's end point. Several robots 
 time base, one file each. Units: s, rad (revolute), m (prismatic), rad/s, rad/s².
 
 JSON adds each move's start, end and characteristic points with their exact times (not
-sampled), so the file can be checked against the plan without interpolation.
+sampled), so the file can be checked against the plan without interpolation, and the
+cycle program (robocell.export.cycle) — the joint moves, waits and outputs in the
+verified order — for a PLC or a simulator that runs the cell's logic itself.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from robocell.errors import InputError
+from robocell.export.cycle import cycle_program
 from robocell.export.law import MoveLaw
 from robocell.export.result import station
 
@@ -161,6 +164,8 @@ def to_json(d: dict[str, Any], rid: str, rate: float) -> str:
         "qdd": s["qdd"].tolist(),
         "activity": s["activity"],
         "moves": moves,
+        # the cycle as its controller runs it: joint moves, waits, outputs (robocell.export.cycle)
+        "program": cycle_program(d, rid).to_dict(),
     }
     return json.dumps(doc, indent=1, ensure_ascii=False) + "\n"
 
