@@ -63,9 +63,10 @@ def percentages(prog: CycleProgram, x: JointMove, start: tuple[float, ...]) -> t
 def below_one_percent(prog: CycleProgram, x: JointMove, start: tuple[float, ...]) -> bool:
     """Whether the leading joint of ``x`` needs less than KRL's least 1 % of its speed or
     acceleration limit (then the move is faster than planned; the program says so)."""
-    r_v = prog.vdrive[x.lead] if prog.vdrive[x.lead] is not None else prog.vmax[x.lead]
-    r_a = prog.adrive[x.lead] if prog.adrive[x.lead] is not None else prog.amax[x.lead]
-    return 100.0 * x.v / float(r_v) < 1.0 or 100.0 * x.a / float(r_a) < 1.0
+    dv, da = prog.vdrive[x.lead], prog.adrive[x.lead]
+    r_v = dv if dv is not None else prog.vmax[x.lead]
+    r_a = da if da is not None else prog.amax[x.lead]
+    return 100.0 * x.v / r_v < 1.0 or 100.0 * x.a / r_a < 1.0
 
 
 def krl(prog: CycleProgram, name: str | None = None) -> tuple[str, str]:
