@@ -60,7 +60,7 @@ def percentages(prog: CycleProgram, x: JointMove, start: tuple[float, ...]) -> t
     return out[0], out[1]
 
 
-def below_one_percent(prog: CycleProgram, x: JointMove, start: tuple[float, ...]) -> bool:
+def below_one_percent(prog: CycleProgram, x: JointMove) -> bool:
     """Whether the leading joint of ``x`` needs less than KRL's least 1 % of its speed or
     acceleration limit (then the move is faster than planned; the program says so)."""
     dv, da = prog.vdrive[x.lead], prog.adrive[x.lead]
@@ -90,7 +90,7 @@ def krl(prog: CycleProgram, name: str | None = None) -> tuple[str, str]:
                 tgt = f"XRC_M{x.move}_{k}"
                 dat.append(f"  DECL AXIS {tgt}={_axis(prog, x.q)}")
                 vel, acc = percentages(prog, x, here)
-                if below_one_percent(prog, x, here):
+                if below_one_percent(prog, x):
                     fast.append(x.words)
                 body += [f"    $VEL_AXIS[{i + 1}]={v}" for i, v in enumerate(vel)]
                 body += [f"    $ACC_AXIS[{i + 1}]={v}" for i, v in enumerate(acc)]
