@@ -1,5 +1,5 @@
 """Several robots linked by transfer positions: the whole cell's Petri net, its
-verification and its cycle time (issue 8 §1–§4 for cells with ``robots:``).
+verification and its cycle time (cells with ``robots:``, textbook §13.1).
 
 **Net.** Each station (:mod:`robocell.cell.stations`) has its timed net
 (:func:`robocell.cell.logic.cell_net`). The cell's net is their union, with the robot
@@ -710,6 +710,8 @@ def linked_result_dict(r: LinkedResult) -> dict[str, Any]:
             {"robot": st.robot_id, "takes_from": st.takes_from, "puts_into": st.puts_into, **d}
             for st, d in zip(r.stations, per, strict=True)
         ],
+        # each robot's digital I/O for the exported programs (robocell.cell.signals)
+        "io": {k: v for d in per for k, v in d["io"].items()},
     }
 
 
