@@ -161,6 +161,7 @@ def test_every_example_cell_closes_its_cycle():
 def test_a_limited_base_joint_takes_the_long_way_in_the_demo(tmp_path):
     robot = (ROOT / "python/robocell/models/ur5.yaml").read_text()
     robot = robot.replace("limits: [-360, 360]", "limits: [-170, 170]", 1)
+    robot = robot.replace("  qr: [180, 0, 0, 0, 90, 0]\n", "")  # RTB's qr turns joint 1 by 180°
     (tmp_path / "ur5_170.yaml").write_text(robot)
     text = DEMO.read_text().replace("model: ur5", "model: ur5_170.yaml")
     res = plan_cell(parse_cell(text, str(tmp_path / "cell.yaml"), tmp_path))

@@ -121,11 +121,17 @@ def test_joint_targets_replay_to_the_planned_points(planned, name: str, rate: fl
         assert checked_rest >= 1 and (checked_move >= 1 or rate < 100)
 
 
-def test_a_sampled_law_is_exact_at_its_samples(planned) -> None:
+def test_a_sampled_law_is_exact_at_its_samples() -> None:
     from robocell.export.law import MoveLaw
 
-    _, d = planned["two_robot_cell"]
-    m = next(m for m in d["moves"] if m["law"]["kind"] == "samples")  # a straight departure
+    # a move whose chosen motion is the straight departure/approach (known only at its
+    # samples): the demo's first move with that variant kept instead of its spline
+    r = plan_cell(ROOT / "examples" / "cells" / "two_machine_cell.yaml")
+    pm = r.plan.moves[0]
+    pm.chosen = next(v for v in pm.variants if v.label.startswith("straight"))
+    d = _jsonable(r.to_dict())
+    m = d["moves"][0]
+    assert m["law"]["kind"] == "samples"
     law = MoveLaw.from_move(m, "move")
     s = m["samples"]
     q, qd, qdd = law.sample(np.asarray(s["t"]))

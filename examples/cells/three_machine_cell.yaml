@@ -1,9 +1,10 @@
 # A cell where the order of the robot's moves matters (robotic-cell scheduling): one 6R arm
 # with one gripper tends three short operations (M1 8 s, M2 14 s, M3 6 s — say deburring,
-# washing, inspection) on a ring around it. The textbook's one-gripper scene (serve the
-# machines in reverse process order) waits for the machines; `scene: optimal` searches
-# every 1-unit cycle on the travel times planned from this layout and keeps the best one
-# planned in full. `robocell cell optimize` prints the ranking and the saving.
+# washing, inspection) on a ring around it. `scene: optimal` searches every 1-unit cycle
+# on the travel times planned from this layout and keeps the best one planned in full;
+# here the textbook's one-gripper scene (serve the machines in reverse process order)
+# ties with A0 A2 A1 A3 at the search's lower bound, so the search proves it optimal.
+# `robocell cell optimize` prints the ranking and the gap.
 name: three-machine cell
 description: One 6R robot with one gripper tending three machines of unequal processing times
 units: {length: mm, angle: deg}
