@@ -1,4 +1,4 @@
-//! Dynamics kernels on the Puma 560 and the Panda (issue 5 §6): RNEA, the CRBA mass
+//! Dynamics kernels on the Puma 560 and the Panda (docs/performance.md): RNEA, the CRBA mass
 //! matrix, forward dynamics (M + RNEA + Cholesky), the Coriolis matrix, and RNEA over
 //! 100 000 states in parallel. Friction and motor inertia are off so that the work
 //! matches Pinocchio's `rnea`, `crba` and `aba` on the same robots.

@@ -1,4 +1,4 @@
-//! Inverse-kinematics benches (issue 3 §7): `ikine_LM` on 1,000 random reachable targets
+//! Inverse-kinematics benches (docs/performance.md): `ikine_LM` on 1,000 random reachable targets
 //! per robot (targets = FK of random q inside the limits, start from q = 0), printing
 //! success rate, worst residual and median time; criterion timings of `ikine_LM` and of
 //! the closed form `ikine_a` (all Puma 560 solutions).

@@ -1,12 +1,12 @@
 //! robocell-core: serial manipulators as the textbook builds them.
 //!
 //! - [`spatial`]: rigid transforms ([`spatial::Pose`]), rotations about axes, Euler-angle
-//!   read-outs (spec §2).
-//! - [`model`]: the robot description (kinematic pair table, YAML/JSON, spec §3) and the
+//!   read-outs (textbook §3–4).
+//! - [`model`]: the robot description (kinematic pair table, YAML/JSON, textbook §5.1) and the
 //!   internal chain model every algorithm uses ([`model::Robot`]).
 //! - [`structure`]: structure analysis (DOF, scheme letters, coordinate-system class,
-//!   axis relations, wrist; spec §1).
-//! - [`kinematics`]: forward kinematics, Ω-matrix velocities, Jacobians (spec §3, §5).
+//!   axis relations, wrist; textbook lecture 2).
+//! - [`kinematics`]: forward kinematics, Ω-matrix velocities, Jacobians (textbook lectures 5, 7).
 //!
 //! Units are SI (m, rad, s, kg); files may declare mm/deg and are converted on load.
 

@@ -1,5 +1,5 @@
 //! Dynamics against independent computations: the textbook's fig. 9.1 closed form
-//! (lecture 9, spec §7, with the printed q̇1² typo corrected), Lagrange's equations by
+//! (lecture 9; the textbook prints q̇1² in F1 where q̇2² belongs), Lagrange's equations by
 //! finite differences of the energies (Stanford arm, prismatic joint), the algorithms
 //! against each other (RNEA columns vs CRBA, accel vs RNEA, C q̇ vs RNEA, Ṁ − 2C skew),
 //! conservation of energy in free motion, Jᵀw for tool wrenches, standard vs modified DH.

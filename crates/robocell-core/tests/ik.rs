@@ -362,7 +362,7 @@ fn gimbal_inverse_transform_both_solutions() {
             && (sols[0][1] - theta).abs() < 1e-12
             && (sols[0][2] - psi).abs() < 1e-12
     );
-    // spec formulas by hand
+    // textbook eqs. 8.22–8.24 (§8.5) by hand
     let (zx, zy) = (m[(0, 2)], m[(1, 2)]);
     assert!((sols[0][0] - zy.atan2(zx)).abs() < 1e-15);
     assert!((sols[1][0] - (phi + PI - 2.0 * PI)).abs() < 1e-12);

@@ -1,5 +1,5 @@
 //! Straight-line and circular-arc gripper paths (textbook §15.1 departure A_H→A_Y
-//! and approach A_П→A_K, SPEC §10 approach 3): position interpolated along the
+//! and approach A_П→A_K, the third approach of §15.1): position interpolated along the
 //! path by arc length `s ∈ [0, L]`, orientation by SLERP between the start and
 //! end rotations with fraction `s / L`. The time law `s(t)` is any point-to-point
 //! law from [`crate::ptp`] moving 0 → L; inverse kinematics is not done here.

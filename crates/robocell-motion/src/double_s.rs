@@ -1,7 +1,7 @@
 //! Jerk-limited rest-to-rest law (double-S, seven segments): jerk `+J, 0, −J` while
 //! accelerating, a cruise, `−J, 0, +J` while decelerating (Biagiotti & Melchiorri,
 //! *Trajectory Planning for Automatic Machines and Robots*, 2008, §3.4, the case
-//! with zero boundary velocity). Not in the textbook; an addition to SPEC §4.
+//! with zero boundary velocity). Not in the textbook; an addition to its §6.1 laws.
 //!
 //! Minimal time within `|q̇| ≤ v`, `|q̈| ≤ a`, `|jerk| ≤ j`, `D = |q_K − q_H|`:
 //! - jerk phase `T_j = a/j` and acceleration phase `T_a = T_j + v/a` when `v j ≥ a²`,

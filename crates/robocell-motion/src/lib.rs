@@ -1,10 +1,10 @@
 //! Point-to-point motion laws and multi-segment joint splines with exact limit checks.
 //!
 //! - [`ptp`]: the textbook's §6.1 laws (rectangular, sinusoidal, 4-1-4), synchronised
-//!   and minimal-time multi-axis moves (SPEC §4).
+//!   and minimal-time multi-axis moves.
 //! - [`double_s`]: the jerk-limited (7-segment) rest-to-rest law, minimal-time and synchronised.
 //! - [`spline`]: one general multi-segment polynomial solver, C2 in real time, with
-//!   the §15 families as presets (SPEC §10).
+//!   the §15 families as presets.
 //! - [`limits`]: exact extrema from the real roots of derivative polynomials
 //!   ([`poly`]) and limit checks naming joint, segment, time and value.
 //! - [`time_scaling`]: least-time uniform and per-segment scaling to v/a limits.

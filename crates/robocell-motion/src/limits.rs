@@ -1,5 +1,5 @@
 //! Exact extrema of q, q̇, q̈ and jerk of a spline and checks against drive limits
-//! (textbook §15.4 "Ограничения на обобщенные траектории", SPEC §10).
+//! (textbook §15.4 "Ограничения на обобщенные траектории").
 //!
 //! On each segment the r-th derivative is a polynomial in local time; its extrema
 //! lie at the segment ends or at real roots of the (r+1)-th derivative, found by

@@ -6,8 +6,8 @@
 //! root of p and bisection on a sign change finds it. Recursing down to degree 1
 //! makes the method exact up to rounding for any degree and never misses a
 //! simple root or an extremum (a touching root of p is a root of p', found one
-//! level down). Used for the exact extrema of SPEC §10 ("the extrema are at the
-//! roots of the derivative polynomials").
+//! level down). Used for the exact extrema of textbook §15.4 (the extrema are at
+//! the roots of the derivative polynomials).
 //!
 //! Coefficients are stored lowest power first: `c[k]` multiplies `x^k`.
 

@@ -1,4 +1,4 @@
-//! Point-to-point motion laws of textbook §6.1 (SPEC §4): each axis moves from
+//! Point-to-point motion laws of textbook §6.1: each axis moves from
 //! `q_H` (`q0`) to `q_K` (`q1`) in time `T` with acceleration interval `t_p`
 //! (`tp`), constant-speed interval `t_П` (`tc`) and deceleration interval `t_T`
 //! (`tt`), `t_p + t_c + t_T = T`.

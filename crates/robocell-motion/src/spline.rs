@@ -1,12 +1,12 @@
-//! One general solver for multi-segment polynomial joint splines (textbook §15.2–15.4,
-//! SPEC §10), and the named families as presets.
+//! One general solver for multi-segment polynomial joint splines (textbook §15.2–15.4),
+//! and the named families as presets.
 //!
 //! Segment `m` (0-based, `M` segments) spans `[t_m, t_{m+1}]`, duration `h_m`, and is
 //! written in normalised time `τ = (t − t_m)/h_m ∈ [0, 1]` as in the textbook:
 //! `q_m(τ) = Σ_k a_{m,k} τ^k` (the textbook letters a, b, c, d, e … are segments
 //! 0, 1, 2, 3, 4 …). Every condition is imposed in REAL time: the r-th time
-//! derivative is `h_m^(−r) d^r q_m / dτ^r`. (The textbook equates dq/dτ across a
-//! join, right only for equal durations — SPEC §10 note; the regression test
+//! derivative is `h_m^(−r) d^r q_m / dτ^r`. (The textbook, §15.3, equates dq/dτ across
+//! a join, right only for equal durations; the regression test
 //! `unequal_durations_are_c2_in_real_time` keeps this honest.)
 //!
 //! Conditions, in this order (each one row of the linear system, the same matrix

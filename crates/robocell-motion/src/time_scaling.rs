@@ -1,5 +1,5 @@
 //! Time scaling of a spline to velocity and acceleration limits with the least
-//! total time (SPEC §10: "every planned law is checked against the drive's limits").
+//! total time (textbook §15.4: a planned law must keep within the drive's limits).
 //!
 //! - Uniform: every duration × k. When the boundary velocities and accelerations
 //!   are zero (or free) the re-solved spline is exactly `q(t0 + (t − t0)/k)`, so

@@ -1,5 +1,5 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
-//! Property tests of the point-to-point laws (issue 4 §6): closed forms of the
+//! Property tests of the point-to-point laws (textbook §6.1): closed forms of the
 //! displacement and the peak accelerations v/t_p, πv/(2t_p), 1.5v/t_p; continuity.
 
 use proptest::prelude::*;

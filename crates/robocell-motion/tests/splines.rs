@@ -4,7 +4,7 @@
     clippy::panic,
     clippy::needless_range_loop
 )]
-//! Property tests of the spline solver, extrema and time scaling (issue 4 §6).
+//! Property tests of the spline solver, extrema and time scaling.
 //! Fixed seeds: every run sees the same instances.
 
 use proptest::prelude::*;
@@ -268,7 +268,7 @@ fn conveyor_boundary_velocity_scaling_binds() {
     );
 }
 
-/// Regression (SPEC §10 note): with unequal durations the textbook's normalised-time
+/// Regression (textbook §15.3): with unequal durations the textbook's normalised-time
 /// continuity (dq/dτ equal across a join) is wrong; the solver must be C1/C2 in real time.
 #[test]
 fn unequal_durations_are_c2_in_real_time() {

@@ -1,5 +1,5 @@
 //! The n-pod model: joint centres, leg limits, joint cones, home pose — immutable
-//! and validated once (spec §8, textbook lecture 10).
+//! and validated once (textbook lecture 10).
 //!
 //! Symbols: `A_i` base joint centres in the base frame O0 (`base`), `B_i`
 //! platform joint centres in the platform frame OC (`platform`), `q_i` leg

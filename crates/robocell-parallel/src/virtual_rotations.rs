@@ -1,4 +1,4 @@
-//! The method of virtual rotations (textbook lecture 10, spec §8).
+//! The method of virtual rotations (textbook lecture 10).
 //!
 //! The platform orientation is given by three angles between axes:
 //! `x0^zC` (Z_C to X_0), `y0^zC` (Z_C to Y_0) and `x0^yC` (Y_C to X_0). Their

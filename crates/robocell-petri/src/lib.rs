@@ -1,6 +1,6 @@
 //! Petri nets: token game, reachability, coverability, invariants, timing, PNML.
 //!
-//! Spec §11, textbook lecture 16. Pure Rust, no robot dependency: the cell planner
+//! Textbook lecture 16. Pure Rust, no robot dependency: the cell planner
 //! builds a [`Net`] of its cycle and calls the analyses here.
 
 // Matrix and marking code indexes several arrays by the same place/transition

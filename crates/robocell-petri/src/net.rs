@@ -1,4 +1,4 @@
-//! The net N = {P, T, F, H, μ0} of textbook lecture 16 (spec §11) and its token game.
+//! The net N = {P, T, F, H, μ0} of textbook lecture 16 and its token game.
 //!
 //! Symbols → names: P → [`Net::places`], T → [`Net::transitions`], F(p, t) (input
 //! incidence, the textbook's T×P matrix) → [`Transition::inputs`] / [`Net::input_matrix`],

@@ -1,4 +1,4 @@
-//! Dynamics bindings (issue 5, spec §7): `dyn_rne`, `dyn_inertia`, `dyn_coriolis`,
+//! Dynamics bindings (textbook lecture 9): `dyn_rne`, `dyn_inertia`, `dyn_coriolis`,
 //! `dyn_gravload`, `dyn_accel`, `dyn_energy` (one state (n,) or a batch (N, n), computed
 //! in Rust with the GIL released for batches), `dyn_fdyn` (forward simulation) and
 //! `dyn_drive_forces` (drive forces along a sampled motion). `robocell.dynamics.api`

@@ -1,4 +1,4 @@
-//! Inverse kinematics (issue 3): `ik_*` functions over `_native.Robot`. Python wraps
+//! Inverse kinematics (textbook lecture 8): `ik_*` functions over `_native.Robot`. Python wraps
 //! them in `robocell.ik` and the `IKMethods` mixin of `robocell.Robot`. Structured
 //! results cross as JSON text (decoded by the Python wrapper); the batched LM solver
 //! returns numpy arrays. Long computations release the GIL.

@@ -432,7 +432,7 @@ impl PyRobot {
         Ok((mat_array(py, &m), td.speed))
     }
 
-    /// Structure analysis (§1) as a dict.
+    /// Structure analysis (textbook lecture 2) as a dict.
     fn structure(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
         to_py_json(py, &structure::analyse(&self.inner))
     }
@@ -478,7 +478,7 @@ fn euler_to_matrix<'py>(
     ))
 }
 
-/// The §2 direction angles (x^z, y^z, x^y), rad, of a rotation/transform.
+/// The §4.2 direction angles (x^z, y^z, x^y), rad, of a rotation/transform.
 #[pyfunction]
 fn direction_angles_of(m: PyReadonlyArray2<'_, f64>) -> PyResult<[f64; 3]> {
     let a = m.as_array();

@@ -1,4 +1,4 @@
-//! Dynamics of serial chains (spec §7, textbook lecture 9).
+//! Dynamics of serial chains (textbook lecture 9).
 //!
 //! The textbook writes Lagrange's equations of the second kind,
 //! `d/dt(∂L/∂q̇_i) − ∂L/∂q_i = F_i` with `L = K − Π`; for an n-joint chain their

@@ -1,6 +1,6 @@
 //! Recursive Newton–Euler inverse dynamics, τ = M(q) q̈ + C(q, q̇) q̇ + g(q) + τ_f(q̇) + Jᵀw
 //! (Luh, Walker & Paul 1980; the numerical form of the textbook's Lagrange equations,
-//! spec §7). Everything is expressed in the joint frames `J_i` (module `model`).
+//! lecture 9). Everything is expressed in the joint frames `J_i` (module `model`).
 //!
 //! Forward pass, i = 1…n, with `R = J_{i−1}_R_J_i`, `p` the origin of `J_i` in `J_{i−1}`
 //! and z the joint axis:

@@ -1,4 +1,4 @@
-//! Inverse kinematics (spec §6, textbook lecture 8).
+//! Inverse kinematics (textbook lecture 8).
 //!
 //! - [`lm`]: the default numerical solver, Levenberg–Marquardt on the full pose error
 //!   (position plus the SO(3) logarithm of the orientation error), joint limits kept by

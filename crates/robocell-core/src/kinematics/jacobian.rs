@@ -1,4 +1,4 @@
-//! The geometric Jacobian (spec §5): rows 0–2 linear velocity of the tool point, rows
+//! The geometric Jacobian (docs/kinematics.md): rows 0–2 linear velocity of the tool point, rows
 //! 3–5 angular velocity, world frame; `v = J(q) q̇`. Column i is
 //! `[z_i × (p − o_i); z_i]` for a revolute joint and `[z_i; 0]` for a prismatic one,
 //! where z_i, o_i are the joint's axis and a point on it.

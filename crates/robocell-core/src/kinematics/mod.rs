@@ -1,4 +1,4 @@
-//! Forward kinematics, velocities and Jacobians (spec §3, §5; textbook lectures 5 and 7).
+//! Forward kinematics, velocities and Jacobians (textbook lectures 5 and 7).
 //!
 //! Frames: "world" is the frame the robot's `base` transform is given in (the cell
 //! frame); with no `base` it is frame 0. Every result here is in the world frame unless

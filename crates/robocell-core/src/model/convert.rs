@@ -1,4 +1,4 @@
-//! Standard ↔ modified DH, losslessly (issue 2 §2).
+//! Standard ↔ modified DH, losslessly (docs/robot-file.md).
 //!
 //! With Tx(a)Rx(α) = Rx(α)Tx(a), the standard product
 //! `Π Rz(θ_i)Tz(s_i)Tx(a_i)Rx(α_i)` regroups as

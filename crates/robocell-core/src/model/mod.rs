@@ -1,4 +1,4 @@
-//! The robot model: its description (the file schema, §3) and the chain every
+//! The robot model: its description (the file schema, docs/robot-file.md) and the chain every
 //! algorithm uses.
 //!
 //! `description` is the one definition of the robot file format (YAML/JSON, the

@@ -1,10 +1,11 @@
-//! Orientation read-outs of a rotation matrix (spec §2, textbook §4.3).
+//! Orientation read-outs of a rotation matrix (textbook §4.2–4.3).
 //!
-//! - Direction angles of §2: `x^z = arccos(a13)`, `y^z = arccos(a23)`, `x^y = arccos(a12)`
+//! - Direction angles of §4.2: `x^z = arccos(a13)`, `y^z = arccos(a23)`, `x^y = arccos(a12)`
 //!   (1-based element indices of M).
 //! - Euler z-x-z, the textbook's precession ψ, nutation θ, proper rotation φ:
-//!   `E = Rz(ψ) Rx(θ) Rz(φ)`. The printed matrix of §4.3 has two typos (a12 and a32,
-//!   see SPEC §2); the extraction below follows the correct product.
+//!   `E = Rz(ψ) Rx(θ) Rz(φ)`. The textbook (§4.3) prints a12 = −cψ sφ − sψ cθ sφ and
+//!   a32 = −sθ cφ; the correct product has a12 = −cψ sφ − sψ cθ cφ and a32 = sθ cφ, and
+//!   the extraction below follows it.
 //! - Euler z-y-z: `Rz(φ) Ry(θ) Rz(ψ)` (the §8.5 gimbal).
 //! - Roll-pitch-yaw: `Rz(yaw) Ry(pitch) Rx(roll)`.
 //!
@@ -139,7 +140,7 @@ fn rpy(m: &Matrix3<f64>) -> Angles {
     }
 }
 
-/// The direction angles of §2 (rad): (x^z, y^z, x^y) = arccos of (a13, a23, a12).
+/// The direction angles of textbook §4.2 (rad): (x^z, y^z, x^y) = arccos of (a13, a23, a12).
 pub fn direction_angles(m: &Matrix3<f64>) -> [f64; 3] {
     let ac = |v: f64| v.clamp(-1.0, 1.0).acos();
     [ac(m[(0, 2)]), ac(m[(1, 2)]), ac(m[(0, 1)])]
@@ -196,7 +197,7 @@ mod tests {
 
     #[test]
     fn zxz_matches_corrected_textbook_elements() {
-        // SPEC §2: a12 = −cψ sφ − sψ cθ cφ and a32 = sθ cφ (the printed signs are typos).
+        // Textbook §4.3 prints a12 = −cψ sφ − sψ cθ sφ and a32 = −sθ cφ; the product is:
         let (psi, theta, phi) = (0.3f64, 0.7f64, -1.1f64);
         let m = EulerConvention::Zxz.to_matrix([psi, theta, phi]);
         let a12 = -psi.cos() * phi.sin() - psi.sin() * theta.cos() * phi.cos();

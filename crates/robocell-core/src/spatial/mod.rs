@@ -1,4 +1,4 @@
-//! Rigid transforms and rotation read-outs (spec §2, textbook §3–4).
+//! Rigid transforms and rotation read-outs (textbook §3–4).
 
 mod euler;
 mod pose;

@@ -1,4 +1,4 @@
-//! A rigid transform `[[M, L], [0, 1]]` (spec §2): M holds the direction cosines of
+//! A rigid transform `[[M, L], [0, 1]]` (textbook §3.2): M holds the direction cosines of
 //! the axes of the moved frame in the reference frame, L its origin. A `Pose` named
 //! `a_from_b` maps point coordinates in frame b to frame a.
 

@@ -1,4 +1,4 @@
-//! Structure analysis of a serial manipulator (spec §1; textbook §2 and §4.1).
+//! Structure analysis of a serial manipulator (textbook §2 and §4.1).
 
 mod analysis;
 
