@@ -272,7 +272,7 @@ class Robot(IKMethods, DynamicsMethods):
 
     @staticmethod
     def direction_angles(T: ArrayLike) -> Array:
-        """The §2 direction angles (x^z, y^z, x^y) = arccos(a13, a23, a12), rad.
+        """The §4.2 direction angles (x^z, y^z, x^y) = arccos(a13, a23, a12), rad.
 
         ``T`` must be a rigid transform (else an arccos argument can leave [−1, 1] and
         the angle would be NaN): the same check as the IK entry points."""
@@ -285,7 +285,7 @@ class Robot(IKMethods, DynamicsMethods):
 
     @staticmethod
     def super_diagonal(T: ArrayLike) -> Array:
-        """The six super-diagonal elements (a12, a13, a14, a23, a24, a34) of a transform (§3)."""
+        """The six super-diagonal elements (a12, a13, a14, a23, a24, a34) of a transform (§4.2)."""
         t = pose_array(T)
         if t.shape != (4, 4):
             raise InputError(f"T must have shape (4, 4), got {t.shape}")
@@ -327,7 +327,7 @@ class Robot(IKMethods, DynamicsMethods):
 
     # ---- structure ----------------------------------------------------------------
     def structure(self) -> dict[str, Any]:
-        """Structure analysis (§1): DOF, scheme, coordinate-system class, axis relations,
+        """Structure analysis (textbook lecture 2): DOF, scheme, coordinate-system class, axis relations,
         §2.4 spatial-motion conditions, wrist scheme."""
         result: dict[str, Any] = self._native.structure()
         return result

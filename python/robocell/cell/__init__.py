@@ -1,4 +1,4 @@
-"""The robotic cell planner (issue 8; spec §9–§11): one cell file in, a verified, timed
+"""The robotic cell planner (textbook lectures 11–16): one cell file in, a verified, timed
 cell cycle and a report out.
 
 >>> from robocell.cell import plan_cell

@@ -1,6 +1,6 @@
 """The IK branch a service cycle is planned on, chosen by its planned cycle time.
 
-The closed-form branches (shoulder / elbow / wrist bits, §7) are first ranked around
+The closed-form branches (shoulder / elbow / wrist bits, docs/ik.md) are first ranked around
 the cycle by an estimate (robocell.cell.branches). An estimate only ranks, so every
 branch within :data:`BRANCH_MARGIN` of the best estimate is a candidate, and the kept
 branch is the one whose *planned* cycle is the shortest. Planning a cycle in full

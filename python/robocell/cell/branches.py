@@ -1,5 +1,5 @@
-"""IK branches as variants of the whole cycle (issue 8 §2, §12.2: "consider different
-variants … IK branches").
+"""IK branches as variants of the whole cycle (textbook §12.2: "consider different
+variants of the local trajectories" and choose the best by a criterion).
 
 A branch must hold around the whole cycle — a change of branch between two points is a
 reconfiguration through a singularity, not a move — so branches are compared as

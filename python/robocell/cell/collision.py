@@ -1,5 +1,5 @@
-"""Collision check of planned motions against the cell's obstacle boxes (issue 8 §2:
-beyond the loading-zone rule, "collision-free").
+"""Collision check of planned motions against the cell's obstacle boxes: beyond the
+loading-zone rule (textbook §14.4), a planned move must not hit anything.
 
 Obstacles are boxes (``equipment[].obstacles`` in the equipment's frame, ``obstacles`` in
 the cell frame; each may have its own ``frame``). A motion is checked on its samples:

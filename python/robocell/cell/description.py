@@ -137,7 +137,7 @@ class Gripper(_Strict):
 
 
 class ToolChanger(_Strict):
-    """A gripper change (§9): the grippers wait on a tool stand and one at a time is on
+    """A gripper change (textbook §12.2): the grippers wait on a tool stand and one at a time is on
     the arm; the robot changes gripper at the stand, empty, whenever the next part it
     must grip needs another one. The grippers share the cell's ``robot.tool`` frame."""
 

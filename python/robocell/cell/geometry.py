@@ -1,4 +1,4 @@
-"""Frames and characteristic points of the cell (spec §10, textbook §12 and §15).
+"""Frames and characteristic points of the cell (textbook §12 and §15).
 
 Every equipment frame has Z up, X toward its front face and Y along the process. The
 part's point P is given in the equipment frame; the removal direction d (equipment

@@ -7,7 +7,7 @@ and gripper places and every transition prefixed by the robot id (``R1.robot_0``
 ``R1.G1_free``, ``R1.unload_TO1``); machines keep their ids (a machine belongs to one
 robot). A transfer position T between stations k and k+1 is a store in both station
 nets — an output store that always has room for station k, an input store that always
-has a part for station k+1. In the cell's net it becomes two modules (§11 modularity):
+has a part for station k+1. In the cell's net it becomes two modules (§16.2 modularity):
 
 - a bounded **buffer** ``T_free`` (capacity − parts) / ``T_holds`` (parts): station k's
   put moves a token T_free → T_holds, station k+1's take T_holds → T_free. In μ0 every

@@ -1,5 +1,5 @@
 """The cell's Petri net, generated from the cell description, and its verification
-(issue 8 §3; spec §11; textbook §16.2).
+(textbook §16.2).
 
 The net is built by the two principles of §16.2:
 

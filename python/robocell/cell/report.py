@@ -1,4 +1,4 @@
-"""The cell report (issue 8 §5): one self-contained HTML page and the result as JSON.
+"""The cell report: one self-contained HTML page and the result as JSON.
 
 :func:`write_report` turns the planner's result dict (schema in ``docs/cell.md``, "The
 report") into ``out_dir/index.html`` and ``out_dir/result.json``. The page needs nothing

@@ -1,4 +1,4 @@
-"""The figures of the cell report (issue 8 §5), drawn with matplotlib into inline SVG.
+"""The figures of the cell report, drawn with matplotlib into inline SVG.
 
 Every function takes plain data from the result dict (see ``docs/cell.md``, "The
 report") and returns the text of one ``<svg>`` element, ready to be pasted into the

@@ -1,5 +1,5 @@
-"""Cells with several robots: the split into stations (issue 8 §1, "several robots with
-their equipment groups and transfer positions"; spec §9, textbook §13 — a line of cells).
+"""Cells with several robots: the split into stations, each robot with its
+equipment group, linked by transfer positions (textbook §13 — a line of cells).
 
 A cell file with ``robots:`` describes a line of **stations**. Robot k serves its
 equipment group (``robots[k].serves``); the machines of the route in that group must be

@@ -1,5 +1,5 @@
 """Cycle time, throughput, utilization and the straightened-trajectory diagram of a cell
-cycle (issue 8 §4; spec §9, textbook §13.2 figs. 13.6, 13.8, 13.10; spec §11 timed nets).
+cycle (textbook §13.2, figs. 13.6, 13.8, 13.10), computed on the timed cell net.
 
 The timed cell net (:func:`robocell.cell.logic.cell_net`, ``detail="timed"``) has one
 transition per robot step (delay = the step's duration, s) and one per machine's

@@ -1,4 +1,4 @@
-"""``robocell petri analyze|simulate|show`` (issue 7): Petri nets of cells."""
+"""``robocell petri analyze|simulate|show``: Petri nets of cells (textbook lecture 16)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Dynamics of serial robots (spec §7, textbook lecture 9).
+"""Dynamics of serial robots (textbook lecture 9).
 
 The methods live on :class:`robocell.Robot` (mixin :class:`DynamicsMethods`):
 ``rne``, ``inertia``, ``coriolis``, ``gravload``, ``energy``, ``accel``, ``fdyn``,

@@ -1,4 +1,4 @@
-"""Dynamics methods of :class:`robocell.Robot` (issue 5; spec §7, textbook lecture 9).
+"""Dynamics methods of :class:`robocell.Robot` (textbook lecture 9).
 
 The equations of motion ``M(q) q̈ + C(q, q̇) q̇ + g(q) + τ_f(q̇) = τ`` (Lagrange's
 equations of the second kind in numerical form) are computed in Rust: recursive

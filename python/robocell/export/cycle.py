@@ -22,7 +22,7 @@ respect (§16.2: the machines', transfer positions' and storage positions' place
 
 The gripper closes at a take or unload and opens at a put or load (``G.close``, and
 ``G.open`` for a second valve), then the program dwells the gripper's close/open time. A
-gripper change at a tool stand (§9) is, as the plan models it, one operation at the
+gripper change at a tool stand (§12.2) is, as the plan models it, one operation at the
 stand's point: ``TS.release`` on (the arm's tool changer uncouples the gripper on the
 arm), the change time, ``TS.release`` off (it couples the other one).
 

@@ -1,12 +1,14 @@
-# R-P-R arm of the textbook's fig. 5.2 (kinematic pair table of §5.1, spec §3).
-# Kinematics: exactly the table of issue 2 §2 (a2* = 250 mm, a3* = 150 mm).
-# Limits: as in that example. Velocity/acceleration/effort limits and all inertial
-# data are ILLUSTRATIVE (the textbook gives none): slender-rod links of plausible mass.
+# R-P-R arm of the textbook's fig. 5.2 (kinematic pair table of §5.1).
+# Kinematics: exactly that table; its fixed lengths a2*, a3* (symbolic in the textbook)
+# are taken as a2* = 250 mm, a3* = 150 mm. Joint limits: chosen for this example.
+# Velocity/acceleration/effort limits and all inertial data are ILLUSTRATIVE (the
+# textbook gives none): slender-rod links of plausible mass.
 name: textbook_rpr
 description: R-P-R arm of fig. 5.2 (textbook table of kinematic pairs, §5.1)
 source: >-
   Textbook (Russian robotics lecture course), lecture 5, fig. 5.2 and its table of
-  kinematic pairs; a2 = 250 mm, a3 = 150 mm as in robocell issue 2 §2.
+  kinematic pairs; a2 = 250 mm, a3 = 150 mm chosen here (the textbook leaves
+  a2*, a3* symbolic).
   Inertial data and rate/effort limits are illustrative, not from the textbook.
 convention: standard
 units: {length: mm, angle: deg}

@@ -1,4 +1,4 @@
-"""Parallel n-pod (Gough–Stewart) platforms — spec §8, textbook lecture 10.
+"""Parallel n-pod (Gough–Stewart) platforms — textbook lecture 10.
 
 A fixed base and a moving platform joined by ``n ≥ 3`` legs of variable length
 between spherical joints. :class:`NPod` is the platform (immutable); its methods

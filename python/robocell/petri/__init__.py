@@ -1,4 +1,4 @@
-"""Petri nets of robotic cells (spec §11, textbook lecture 16).
+"""Petri nets of robotic cells (textbook lecture 16).
 
 A net N = {P, T, F, H, μ0}: places (conditions, e.g. "robot free"), transitions
 (events, e.g. "load machine 1"), input/output arc weights F and H, initial marking

@@ -1,4 +1,4 @@
-"""The arm as a 3-D stick figure with its link frames (issue 2 §4, textbook figs. 4.9/5.2).
+"""The arm as a 3-D stick figure with its link frames (textbook figs. 4.9/5.2).
 
 Each link is drawn as the path the DH parameters describe between consecutive frame
 origins: for standard DH first along z_{i−1} by s_i, then along x_i by a_i; for modified

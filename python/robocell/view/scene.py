@@ -11,7 +11,7 @@ viewer, see ``docs/view.md``)::
      "rest":   {robot id: [q]},                                           # shown before the first move
      "duration": s, "events": [{"robot", "time", "xyz", "text"}]}
 
-Robot geometry follows the chain (§3 of the textbook's pair table, drawn as in
+Robot geometry follows the chain (the textbook's pair table, §5.1, drawn as in
 :mod:`robocell.plot.robot`): a cylinder along every joint axis (z of frame i−1 after
 ``pre_i``, the axis frame) and links as capsules along the DH offsets — from the axis
 frame's origin along its z by the link's offset d, then to the next joint's origin (the
