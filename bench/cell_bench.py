@@ -1,4 +1,4 @@
-"""The cell planner end to end (issue 8 §8): compute time of planning + verification +
+"""The cell planner end to end: compute time of planning + verification +
 timing of the bundled cells by phase (median of repeated runs, Python start-up and the
 report excluded), and the wall time of the whole ``robocell cell run`` of the demo.
 

@@ -1,5 +1,5 @@
 """IK branches as variants of the whole cycle and entry sides by the cell's criterion
-(issue 8 §2 variants; robocell.cell.branches)."""
+(textbook §12.2 variants; robocell.cell.branches)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""``robocell cell check`` / ``cell run`` from the command line (issue 8 §5, §7)."""
+"""``robocell cell check`` / ``cell run`` from the command line."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Gripper change at a tool stand (issue 8 §1 "gripper change if any"): the scene, the
+"""Gripper change at a tool stand (textbook §12.2): the scene, the
 payload, the tool-changer module of the net, the timing and the errors."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Cells with several robots linked by transfer positions (issue 8 §1–§4, §6):
+"""Cells with several robots linked by transfer positions (textbook §13.1):
 stations from the robots' groups, the joined net and its verification, the cycle time
 (max-plus = simulation = the slowest station or transfer), the report and the CLI."""
 

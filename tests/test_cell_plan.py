@@ -1,4 +1,4 @@
-"""The cell planner's geometry and motion (issue 8 §2): characteristic points reached by
+"""The cell planner's geometry and motion (textbook §15): characteristic points reached by
 FK within 0.01 mm, one IK branch around the cycle, limits held on every move, drive
 forces with the payload, failures as results, bad cell files located."""
 

@@ -1,4 +1,4 @@
-"""The cell report (issue 8 §5): files written, refusal to overwrite, every section
+"""The cell report: files written, refusal to overwrite, every section
 present (or "not available"), values shown in the page's units, the page self-contained,
 and rendered by headless Chromium without errors and not blank."""
 

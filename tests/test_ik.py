@@ -1,4 +1,4 @@
-"""Inverse kinematics from Python: interface, shapes, reasons, CLI (issue 3).
+"""Inverse kinematics from Python: interface, shapes, reasons, CLI.
 
 The mathematics is tested in Rust (crates/robocell-core/tests/ik.rs); here: the
 mixin methods, result types, batching, errors and the ``ik`` / ``track`` commands.

@@ -1,4 +1,4 @@
-"""The robot model from Python: loading, round trips, shapes, errors, CLI (issue 2).
+"""The robot model from Python: loading, round trips, shapes, errors, CLI.
 
 The mathematics is tested once in Rust (crates/robocell-core/tests); here we test the
 interface: shapes, units, batching, error types and messages, the command line.

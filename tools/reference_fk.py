@@ -16,7 +16,7 @@ Besides the generic product, the script checks some robots against closed forms 
 not use the DH product at all (Puma 560: Paul & Shimano-style closed form; R-P arm:
 textbook eq. 8.9; two-link arm: fig. 8.5 projection equations; PPP and cylindrical arms:
 textbook §8.2), and each generic product against an elementwise matrix written out as in
-spec §2 (standard) or Craig's eq. 3.6 (modified).
+textbook eq. 4.1 (standard, (2,2) typo corrected) or Craig's eq. 3.6 (modified).
 
 Requires numpy and PyYAML. Run from the repository root:
 
@@ -79,7 +79,7 @@ def modified_dh(alpha_prev: float, a_prev: float, theta: float, s: float) -> np.
 
 
 def standard_dh_closed(theta: float, s: float, a: float, alpha: float) -> np.ndarray:
-    """The printed matrix of spec §2 (eq. 4.1 with its (2,2) typo fixed)."""
+    """Textbook eq. 4.1 (§4.2) with its printed (2,2) element cθ·sα corrected to cθ·cα."""
     ct, st, ca, sa = math.cos(theta), math.sin(theta), math.cos(alpha), math.sin(alpha)
     return np.array([
         [ct, -st * ca, st * sa, a * ct],

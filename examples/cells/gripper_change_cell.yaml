@@ -1,4 +1,4 @@
-# The two-machine cell with a gripper change (§9): the blank and the machined part need
+# The two-machine cell with a gripper change (§12.2): the blank and the machined part need
 # different jaws, so the robot has two grippers on a tool stand TS and one on the arm at
 # a time. G1 holds blanks, G2 the parts from TO1 and TO2. In the one-gripper cycle
 # (unload TO2, put H2, unload TO1, load TO2, take H1, load TO1) the robot changes to G1

@@ -1,4 +1,4 @@
-# A cell with two robots and a transfer position (issue 8 §6): a line of three machines.
+# A cell with two robots and a transfer position (textbook §13.1): a line of three machines.
 # Robot R1 takes blanks from the input store H1 and serves the machining centre TO1; it
 # puts the part from TO1 on the transfer table T1. Robot R2 takes it there and serves
 # the lathe-side machines TO2 and TO3, then puts the finished part into the output store
