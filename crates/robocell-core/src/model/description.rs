@@ -273,6 +273,13 @@ pub struct RobotDescription {
     /// always an error.
     #[serde(default, skip_serializing_if = "InertiaCheck::is_default")]
     pub inertia_check: InertiaCheck,
+    /// Named joint configurations (`qz`, `qr` …: one value per joint, in the file's
+    /// units). Not part of the kinematic model: the Python package validates them against
+    /// the joints and limits and carries them (docs/robot-file.md); the core only accepts
+    /// the field, so every robot file reads the same from Rust and from Python.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(skip)]
+    pub configs: Option<serde_json::Value>,
     /// One row per kinematic pair, base to gripper.
     pub joints: Vec<JointRow>,
 }
