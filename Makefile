@@ -19,7 +19,8 @@ CARGO  ?= cargo
 PROFILE := develop
 export PATH := $(CURDIR)/$(VENV)/bin:$(PATH)
 
-.PHONY: demo test test-rust test-python check lint bench bench-rust bench-python develop develop-release setup schema clean
+.PHONY: demo test test-rust test-python check lint bench bench-rust bench-python develop develop-release setup schema clean \
+	run-rust-tests run-python-tests run-checks run-lints
 
 $(VENV)/.ready: requirements-dev.txt
 	$(PYTHON) -m venv $(VENV)
@@ -41,18 +42,28 @@ develop-release: setup
 demo: develop
 	$(VENV)/bin/robocell cell run examples/cells/two_machine_cell.yaml --out out/demo --force
 
-test: develop test-rust test-python lint
+# After the build, the Rust tests, the Python tests and the lints run side by side: cargo
+# test and clippy take turns on the build directory while pytest's workers fill the cores
+# their link steps and the suite's slow tail leave idle (--output-sync keeps each job's
+# output together).
+test: develop
+	$(MAKE) --no-print-directory -j3 --output-sync=target run-rust-tests run-python-tests run-lints
 
 # robocell-bench holds the criterion benchmarks only: the tests never compile criterion.
-test-rust:
+test-rust: run-rust-tests
+run-rust-tests:
 	$(CARGO) test --workspace --exclude robocell-py --exclude robocell-bench --profile $(PROFILE)
 
 # One pytest worker per core (pytest-xdist): the suite is mostly independent cells,
 # nets and subprocesses.
 test-python: develop
+	$(MAKE) --no-print-directory run-python-tests
+run-python-tests:
 	$(PY) -m pytest -n auto
 
 check: setup
+	$(MAKE) --no-print-directory run-checks
+run-checks:
 	$(CARGO) fmt --all -- --check
 	# library code: no unwrap/expect/panic (nothing may panic across the Python boundary)
 	$(CARGO) clippy --workspace --lib --bins --profile $(PROFILE) --quiet -- -D warnings
@@ -61,7 +72,9 @@ check: setup
 		-A clippy::unwrap_used -A clippy::expect_used -A clippy::panic
 	$(VENV)/bin/ruff check python tests bench examples
 
-lint: check
+lint: setup
+	$(MAKE) --no-print-directory run-lints
+run-lints: run-checks
 	$(PY) -m mypy.stubtest robocell._native --allowlist stubtest-allowlist.txt
 	$(PY) -m robocell.schema_gen --check
 
