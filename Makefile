@@ -28,6 +28,13 @@ $(VENV)/.ready: requirements-dev.txt
 	$(PIP) install --quiet -r requirements-dev.txt
 	touch $@
 
+# The test peers (requirements-peers.txt: Pinocchio, the vendor URDF collections,
+# spatialmath …) are only needed by pytest, so `make test` installs them beside the
+# Rust tests instead of before the build.
+$(VENV)/.peers: $(VENV)/.ready requirements-peers.txt
+	$(PIP) install --quiet -r requirements-peers.txt
+	touch $@
+
 setup: $(VENV)/.ready
 
 # Build the native extension (the shared `develop` profile) and install the package into .venv.
@@ -58,7 +65,7 @@ run-rust-tests:
 # nets and subprocesses.
 test-python: develop
 	$(MAKE) --no-print-directory run-python-tests
-run-python-tests:
+run-python-tests: $(VENV)/.peers
 	$(PY) -m pytest -n auto
 
 check: setup
