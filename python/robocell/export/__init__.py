@@ -45,28 +45,46 @@ def _check_format(fmt: str, allowed: tuple[str, ...] = FORMATS) -> str:
 def program_texts(result: Any, fmt: str, rate: float = DEFAULT_RATE) -> dict[str, str]:
     """File name → text of every file of format ``fmt`` for every robot of ``result``
     (a result directory, result.json, its dict or a plan_cell result); nothing written."""
-    from robocell.export import joint_targets, krl, rapid, ros, urscript
-
     _check_format(fmt)
     d = load_result(result)
     out: dict[str, str] = {}
     for rid in robot_ids(d):
-        if fmt == "csv":
-            out[f"{rid}.csv"] = joint_targets.to_csv(d, rid, rate)
-        elif fmt == "json":
-            out[f"{rid}.json"] = joint_targets.to_json(d, rid, rate)
-        elif fmt == "ros":
-            out.update(ros.trajectories(d, rid, rate))
-        else:
-            prog = cycle_program(d, rid)
-            stem = f"robocell_{rid}"
-            if fmt == "urscript":
-                out[f"{stem}.script"] = urscript.urscript(prog)
-            elif fmt == "rapid":
-                out[f"{stem}.mod"] = rapid.rapid(prog)
-            else:
-                out[f"{stem}.src"], out[f"{stem}.dat"] = krl.krl(prog)
+        out.update(_robot_texts(d, rid, fmt, rate))
     return out
+
+
+def _robot_texts(
+    d: dict[str, Any], rid: str, fmt: str, rate: float = DEFAULT_RATE, krl_name: str | None = None
+) -> dict[str, str]:
+    """File name → text of one robot's files of format ``fmt`` (``krl_name``: the KRL
+    program's name, default its file stem)."""
+    from robocell.export import joint_targets, krl, rapid, ros, urscript
+
+    if fmt == "csv":
+        return {f"{rid}.csv": joint_targets.to_csv(d, rid, rate)}
+    if fmt == "json":
+        return {f"{rid}.json": joint_targets.to_json(d, rid, rate)}
+    if fmt == "ros":
+        return ros.trajectories(d, rid, rate)
+    prog = cycle_program(d, rid)
+    stem = f"robocell_{rid}"
+    if fmt == "urscript":
+        return {f"{stem}.script": urscript.urscript(prog)}
+    if fmt == "rapid":
+        return {f"{stem}.mod": rapid.rapid(prog)}
+    src, dat = krl.krl(prog) if krl_name is None else krl.krl(prog, name=krl_name)
+    return {f"{stem}.src": src, f"{stem}.dat": dat}
+
+
+def _one_robot(d: dict[str, Any], robot: str | None) -> str:
+    """The robot a one-robot file is written for: ``robot``, or the cell's only one."""
+    ids = robot_ids(d)
+    if robot is None and len(ids) > 1:
+        raise InputError(f"the cell has robots {', '.join(ids)}: give robot=… (or use export_cell)")
+    rid = robot if robot is not None else ids[0]
+    if rid not in ids:
+        raise InputError(f"no robot `{str(rid)[:40]}` in the cell; its robots: {', '.join(ids)}")
+    return rid
 
 
 def _write(files: dict[Path, str], force: bool) -> list[Path]:
@@ -107,21 +125,16 @@ def write_program(
     has several. Returns the paths written."""
     _check_format(language, LANGUAGES)
     d = load_result(result)
-    ids = robot_ids(d)
-    rid = robot if robot is not None else ids[0]
-    if robot is None and len(ids) > 1:
-        raise InputError(f"the cell has robots {', '.join(ids)}: give robot=… (or use export_cell)")
-    if rid not in ids:
-        raise InputError(f"no robot `{str(rid)[:40]}` in the cell; its robots: {', '.join(ids)}")
-    texts = {k: v for k, v in program_texts(d, language).items() if k.startswith(f"robocell_{rid}.")}
+    rid = _one_robot(d, robot)
     p = Path(path)
     if language == "krl":  # KUKA wants the program named as its files
-        from robocell.export import krl
-
-        src, dat = krl.krl(cycle_program(d, rid), name=p.with_suffix("").name)
-        files = {p.with_suffix(".src"): src, p.with_suffix(".dat"): dat}
+        texts = _robot_texts(d, rid, "krl", krl_name=p.with_suffix("").name)
+        files = {
+            p.with_suffix(".src"): texts[f"robocell_{rid}.src"],
+            p.with_suffix(".dat"): texts[f"robocell_{rid}.dat"],
+        }
     else:
-        files = {p: next(iter(texts.values()))}
+        files = {p: next(iter(_robot_texts(d, rid, language).values()))}
     return _write(files, force)
 
 
@@ -134,17 +147,10 @@ def write_joint_targets(
     force: bool = False,
 ) -> Path:
     """Write one robot's timed joint targets (``csv`` or ``json``) at ``rate`` Hz."""
-    from robocell.export import joint_targets
-
     _check_format(fmt, ("csv", "json"))
     d = load_result(result)
-    ids = robot_ids(d)
-    rid = robot if robot is not None else ids[0]
-    if robot is None and len(ids) > 1:
-        raise InputError(f"the cell has robots {', '.join(ids)}: give robot=… (or use export_cell)")
-    if rid not in ids:
-        raise InputError(f"no robot `{str(rid)[:40]}` in the cell; its robots: {', '.join(ids)}")
-    text = (joint_targets.to_csv if fmt == "csv" else joint_targets.to_json)(d, rid, rate)
+    rid = _one_robot(d, robot)
+    text = next(iter(_robot_texts(d, rid, fmt, rate).values()))
     return _write({Path(path): text}, force)[0]
 
 

@@ -49,20 +49,11 @@ from typing import Any
 
 import numpy as np
 
+from robocell.cell.signals import Signal
 from robocell.errors import InputError
 from robocell.export.result import load_result, robot_ids, station
 
 POINTS = ("A_Y", "A_P", "A_K")
-
-
-@dataclass(frozen=True)
-class Signal:
-    """A digital signal of the robot (robocell.cell.signals): key ``<id>.<signal>``."""
-
-    key: str
-    direction: str
-    name: str
-    index: int
 
 
 @dataclass(frozen=True)
