@@ -619,7 +619,8 @@ def choose(
     if check is None:
         return ordered[0]
     for v in ordered:
-        check(v)
+        if "collision_free" not in v.metrics:  # checked once, also when a fallback chooses again
+            check(v)
         if v.collision is None and within_limits(v, robot, vmax, amax):
             return v
     return ordered[0]
