@@ -20,7 +20,7 @@ PROFILE := develop
 export PATH := $(CURDIR)/$(VENV)/bin:$(PATH)
 
 .PHONY: demo test test-rust test-python check lint bench bench-rust bench-python develop develop-release setup schema clean \
-	run-rust-tests run-python-tests run-checks run-lints
+	rust-libs run-rust-tests run-python-tests run-checks run-lints
 
 $(VENV)/.ready: requirements-dev.txt
 	$(PYTHON) -m venv $(VENV)
@@ -31,14 +31,23 @@ $(VENV)/.ready: requirements-dev.txt
 # The test peers (requirements-peers.txt: Pinocchio, the vendor URDF collections,
 # spatialmath …) are only needed by pytest, so `make test` installs them beside the
 # Rust tests instead of before the build.
-$(VENV)/.peers: $(VENV)/.ready requirements-peers.txt
+$(VENV)/.peers: $(VENV)/.ready requirements-peers.txt | $(AFTER_BUILD)
 	$(PIP) install --quiet -r requirements-peers.txt
 	touch $@
 
 setup: $(VENV)/.ready
 
+# The workspace's Rust libraries, which the extension links: they need no Python, so under
+# `make -j` (demo, test) they compile while pip sets up the venv. The workspace-hack crate
+# (crates/robocell-hack, kept by cargo hakari) gives every shared dependency one feature set,
+# so these, the extension and `cargo test` reuse one another's artifacts.
+RUST_LIBS := -p robocell-doc -p robocell-core -p robocell-motion -p robocell-parallel \
+	-p robocell-petri -p robocell-schedule
+rust-libs:
+	$(CARGO) build --profile $(PROFILE) $(RUST_LIBS)
+
 # Build the native extension (the shared `develop` profile) and install the package into .venv.
-develop: setup
+develop: setup rust-libs
 	$(VENV)/bin/maturin develop --profile $(PROFILE) --quiet
 
 # The fully optimised extension (fat LTO), for the Python benchmarks.
@@ -46,31 +55,37 @@ develop-release: setup
 	$(VENV)/bin/maturin develop --release --quiet
 
 # The main job: plan, verify and time the textbook's two-machine cell; write its report.
-demo: develop
+demo:
+	$(MAKE) --no-print-directory -j2 develop
 	$(VENV)/bin/robocell cell run examples/cells/two_machine_cell.yaml --out out/demo --force
 
-# After the build, the Rust tests, the Python tests and the lints run side by side: cargo
-# test and clippy take turns on the build directory while pytest's workers fill the cores
-# their link steps and the suite's slow tail leave idle (--output-sync keeps each job's
-# output together).
-test: develop
-	$(MAKE) --no-print-directory -j3 --output-sync=target run-rust-tests run-python-tests run-lints
+# One `make -j3`: pip and the Rust libraries first, side by side; then the extension; then
+# the Rust tests, the Python tests and the lints side by side: cargo test and clippy take
+# turns on the build directory while pytest's workers fill the cores their link steps and
+# the suite's slow tail leave idle (--output-sync keeps each job's output together). The
+# Rust tests wait for the extension so that they do not hold cargo's build-directory lock
+# while it would build.
+test:
+	$(MAKE) --no-print-directory -j3 --output-sync=target run-rust-tests run-python-tests run-lints \
+		AFTER_BUILD=develop
 
 # robocell-bench holds the criterion benchmarks only: the tests never compile criterion.
-test-rust: run-rust-tests
-run-rust-tests:
-	$(CARGO) test --workspace --exclude robocell-py --exclude robocell-bench --profile $(PROFILE)
+CARGO_TEST := $(CARGO) test --workspace --exclude robocell-py --exclude robocell-bench --profile $(PROFILE)
+test-rust:
+	$(CARGO_TEST)
+run-rust-tests: $(AFTER_BUILD)
+	$(CARGO_TEST)
 
 # One pytest worker per core (pytest-xdist): the suite is mostly independent cells,
 # nets and subprocesses.
 test-python: develop
 	$(MAKE) --no-print-directory run-python-tests
-run-python-tests: $(VENV)/.peers
+run-python-tests: $(AFTER_BUILD) $(VENV)/.peers
 	$(PY) -m pytest -n auto
 
 check: setup
 	$(MAKE) --no-print-directory run-checks
-run-checks:
+run-checks: $(AFTER_BUILD)
 	$(CARGO) fmt --all -- --check
 	# library code: no unwrap/expect/panic (nothing may panic across the Python boundary)
 	$(CARGO) clippy --workspace --lib --bins --profile $(PROFILE) --quiet -- -D warnings
@@ -81,7 +96,7 @@ run-checks:
 
 lint: setup
 	$(MAKE) --no-print-directory run-lints
-run-lints: run-checks
+run-lints: $(AFTER_BUILD) run-checks
 	$(PY) -m mypy.stubtest robocell._native --allowlist stubtest-allowlist.txt
 	$(PY) -m robocell.schema_gen --check
 

@@ -26,7 +26,7 @@ use robocell_core::model::convert::convert;
 use robocell_core::model::Convention;
 use robocell_core::Robot;
 
-mod common;
+use crate::common;
 use common::zoo;
 
 /// Zoo robots with mass data on every moving joint (irb140 has none).

@@ -21,7 +21,7 @@ use robocell_core::kinematics::fkine;
 use robocell_core::{Pose, Robot};
 use std::f64::consts::PI;
 
-mod common;
+use crate::common;
 use common::{random_q, zoo};
 
 const ZOO: [&str; 11] = [

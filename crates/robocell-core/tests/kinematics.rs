@@ -11,7 +11,7 @@ use robocell_core::model::{Convention, JointKind};
 use robocell_core::structure::analyse;
 use robocell_core::Robot;
 
-mod common;
+use crate::common;
 use common::{random_q, zoo, zoo_names};
 
 fn m4(p: &robocell_core::Pose) -> Matrix4<f64> {

@@ -7,7 +7,7 @@
 use robocell_core::ik::{ikine_penalty, Difference, PenaltyOptions, Step};
 use robocell_core::kinematics::fkine;
 
-mod common;
+use crate::common;
 use common::{random_q, zoo};
 
 /// Targets (q_true, q0) on which the fixed step h = 0.5 falls into a 2-cycle: h·λmax

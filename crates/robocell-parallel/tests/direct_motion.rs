@@ -1,7 +1,7 @@
 //! Direct problem, continuation, motion laws, workspace and bad descriptions.
 #![allow(clippy::unwrap_used, clippy::needless_range_loop)]
 
-mod common;
+use crate::common;
 
 use common::{hexapod, v};
 use nalgebra::Matrix3;

@@ -1,7 +1,7 @@
 //! Inverse problem, virtual rotations, orientation forms, Jacobian and forces.
 #![allow(clippy::unwrap_used, clippy::needless_range_loop)]
 
-mod common;
+use crate::common;
 
 use common::{hexapod, v};
 use nalgebra::{Matrix3, Vector3};

@@ -1,6 +1,6 @@
 //! The evaluators against each other, against closed forms and against simulation.
 
-mod common;
+use crate::common;
 
 use common::{random_cell, simulated_period};
 use proptest::prelude::*;

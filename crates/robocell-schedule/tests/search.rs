@@ -1,7 +1,7 @@
 //! The searches: branch and bound against brute force, limits, two grippers, storage,
 //! no-wait machines, 2-unit cycles.
 
-mod common;
+use crate::common;
 
 use common::random_cell;
 use robocell_schedule::branch_bound::for_each_order;
