@@ -283,10 +283,11 @@
 
   /* Test hooks driven by the page address, for a browser without a scripting channel
    * (headless Chromium's --dump-dom): `#t=12.5` shows that time; `&test=poses:1,2.5`,
-   * `click:ID`, `screen`, `screenat:t1,t2`, `boxes:SELECTOR` write JSON into the element #robocell-test. */
-  function selfTest(view) {
+   * `click:ID`, `screen`, `screenat:t1,t2`, `boxes:SELECTOR` write JSON into the element #robocell-test.
+   * They run when the page has loaded and again whenever the fragment changes. */
+  function selfTest(view, hash) {
     const args = {};
-    for (const kv of (location.hash || "").replace(/^#/, "").split("&")) {
+    for (const kv of (hash || "").replace(/^#/, "").split("&")) {
       const i = kv.indexOf("=");
       if (i > 0) args[kv.slice(0, i)] = decodeURIComponent(kv.slice(i + 1));
     }
@@ -354,7 +355,10 @@
     view.renderMs = performance.now() - r0;
     view.readyMs = performance.now(); // since the page started loading
     view.buildMs = view.readyMs - startMs; // building the scene and its first frame
-    if (window.robocellView === view) selfTest(view);
+    if (window.robocellView === view) {
+      selfTest(view, location.hash);
+      window.addEventListener("hashchange", (e) => selfTest(view, new URL(e.newURL).hash));
+    }
     root.setAttribute("data-view-ready", "yes");
     return view;
   };
