@@ -29,3 +29,18 @@ def run_cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[
 @pytest.fixture
 def cli():
     return run_cli
+
+
+@pytest.fixture(scope="session")
+def browser():
+    """One headless Chromium per pytest worker process, driven by Playwright
+    (tests/browser.py); the tests open a fresh page of it each. Skips, saying what to
+    install, without Playwright or Chromium."""
+    from browser import Browser, unavailable
+
+    why = unavailable()
+    if why is not None:
+        pytest.skip(why)
+    b = Browser()
+    yield b
+    b.close()
