@@ -6,14 +6,11 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import re
-import shutil
-import subprocess
 from html.parser import HTMLParser
-from pathlib import Path
 
 import pytest
+from browser import colours
 from cell_report_fixture import synthetic_result
 from robocell.cell.report import SECTIONS, render_html, write_report
 from robocell.errors import InputError
@@ -350,100 +347,42 @@ def test_progress_messages(tmp_path):
 # ---------------------------------------------------------------------------- headless Chromium
 
 
-def _chromium() -> str | None:
-    for c in ("/usr/bin/chromium", "chromium", "chromium-browser", "google-chrome"):
-        path = shutil.which(c)
-        if path:
-            return path
-    return None
+# One Chromium per pytest worker (the `browser` fixture, tests/browser.py); a fresh page each.
+REPORT_VIEWPORT = (1280, 4000)
 
 
-def _run_chromium(exe: str, page: Path, tmp: Path, *extra: str) -> subprocess.CompletedProcess[str]:
-    return run_chromium_at(exe, page.as_uri(), tmp, *extra)
-
-
-def run_chromium_at(exe: str, uri: str, tmp: Path, *extra: str) -> subprocess.CompletedProcess[str]:
-    """Headless Chromium with software WebGL on ``uri`` (a page, with a #fragment if any)."""
-    cmd = [
-        exe,
-        "--headless",
-        "--no-sandbox",
-        # Software WebGL for the 3D view (SwiftShader); without it Chromium warns on the console.
-        "--use-angle=swiftshader",
-        "--enable-unsafe-swiftshader",
-        "--disable-background-networking",
-        "--disable-component-update",
-        "--disable-sync",
-        "--no-first-run",
-        "--disable-extensions",
-        f"--user-data-dir={tmp / 'profile'}",
-        "--enable-logging=stderr",
-        "--v=0",
-        *extra,
-        uri,
-    ]
-    env = {**os.environ, "HOME": str(tmp)}
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=180, env=env)
-
-
-def _console_errors(stderr: str) -> list[str]:
-    """Console messages and uncaught errors of the page in Chromium's log (not its own
-    D-Bus/GPU noise)."""
-    return [ln for ln in stderr.splitlines() if "CONSOLE" in ln or "Uncaught" in ln]
-
-
-def _png_colours(png: Path) -> tuple[int, int, int]:
-    """(width, height, number of distinct colours) of a screenshot."""
-    import matplotlib.image
-    import numpy as np
-
-    img = matplotlib.image.imread(png)
-    rgb = np.round(img[..., :3] * 255).astype(np.uint32)
-    packed = (rgb[..., 0] << 16) | (rgb[..., 1] << 8) | rgb[..., 2]
-    return img.shape[1], img.shape[0], len(np.unique(packed))
-
-
-@pytest.fixture(scope="module")
-def chromium():
-    exe = _chromium()
-    if exe is None:
-        pytest.skip("headless Chromium not installed (apt-get install chromium); the report is not rendered")
-    return exe
-
-
-def test_renders_in_headless_chromium(chromium, tmp_path, written):
+def test_renders_in_headless_chromium(browser, written):
+    """One load: the screenshot (not blank), no console errors, the DOM after the page's
+    scripts ran."""
     index = written[1]
-    shot = tmp_path / "shot.png"
-    r = _run_chromium(
-        chromium, index, tmp_path, f"--screenshot={shot}", "--window-size=1280,4000", "--hide-scrollbars"
-    )
-    assert shot.is_file(), r.stderr[-2000:]
-    assert _console_errors(r.stderr) == []
-    w, h, n = _png_colours(shot)
-    assert (w, h) == (1280, 4000)
+    with browser.open(index, viewport=REPORT_VIEWPORT) as page:
+        shot = page.screenshot()
+        dom = page.dom()
+        assert page.problems() == []
+    h, w = shot.shape[:2]
+    assert (w, h) == REPORT_VIEWPORT
+    n = colours(shot)
     assert n > 200, f"screenshot looks blank: {n} distinct colours"
-
-    dom = _run_chromium(chromium, index, tmp_path, "--dump-dom")
-    assert _console_errors(dom.stderr) == []
-    assert 'data-report-loaded="yes"' in dom.stdout  # the page's one-line script ran
+    assert 'data-report-loaded="yes"' in dom  # the page's one-line script ran
     for sid in SECTIONS:
-        assert f'<section id="{sid}">' in dom.stdout, sid
-    assert dom.stdout.count("<svg") >= 5
+        assert f'<section id="{sid}">' in dom, sid
+    assert dom.count("<svg") >= 5
 
 
-def test_console_error_detection_works(chromium, tmp_path):
+def test_console_error_detection_works(browser, tmp_path):
     """The check above would see a script error: a broken page is caught."""
     bad = tmp_path / "bad.html"
     bad.write_text(
         "<!DOCTYPE html><html><body><script>undefinedFunction();</script></body></html>", encoding="utf-8"
     )
-    r = _run_chromium(chromium, bad, tmp_path, "--dump-dom")
-    assert any("undefinedFunction" in ln for ln in _console_errors(r.stderr)), r.stderr[-2000:]
-    blank = tmp_path / "blank.png"
+    with browser.open(bad) as page:
+        problems = page.problems()
+    assert any("undefinedFunction" in ln for ln in problems), problems
     empty = tmp_path / "empty.html"
     empty.write_text("<!DOCTYPE html><html><body></body></html>", encoding="utf-8")
-    _run_chromium(chromium, empty, tmp_path, f"--screenshot={blank}", "--window-size=400,300")
-    assert _png_colours(blank)[2] <= 2
+    with browser.open(empty, viewport=(400, 300)) as page:
+        assert colours(page.screenshot()) <= 2
+        assert page.problems() == []
 
 
 # ---------------------------------------------------------------------------- the real demo cell
@@ -488,21 +427,18 @@ def test_report_of_the_demo_cell(root, tmp_path):
     assert f"{x_mm:.2f}" in p.sections["moves"]["text"]
 
 
-def test_two_robot_report_renders_in_headless_chromium(chromium, root, tmp_path):
+def test_two_robot_report_renders_in_headless_chromium(browser, root, tmp_path):
     """The several-robot report (per-robot sections, joined net, stations table) renders."""
     from robocell.cell.run import plan_cell
 
     result = plan_cell(root / "examples" / "cells" / "two_robot_cell.yaml").to_dict()
     index = write_report(result, tmp_path / "two")
-    shot = tmp_path / "two.png"
-    r = _run_chromium(
-        chromium, index, tmp_path, f"--screenshot={shot}", "--window-size=1280,4000", "--hide-scrollbars"
-    )
-    assert shot.is_file(), r.stderr[-2000:]
-    assert _console_errors(r.stderr) == []
-    assert _png_colours(shot)[2] > 200
-    dom = _run_chromium(chromium, index, tmp_path, "--dump-dom")
+    with browser.open(index, viewport=REPORT_VIEWPORT) as page:
+        shot = page.screenshot()
+        dom = page.dom()
+        assert page.problems() == []
+    assert colours(shot) > 200
     for sid in SECTIONS:
-        assert f'<section id="{sid}">' in dom.stdout, sid
-    assert dom.stdout.count("<h3>Robot R2</h3>") == 4
-    assert "could not be drawn" not in dom.stdout
+        assert f'<section id="{sid}">' in dom, sid
+    assert dom.count("<h3>Robot R2</h3>") == 4
+    assert "could not be drawn" not in dom
