@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from browser import colours
 from robocell import Robot
 from robocell.cell.report import render_html, write_report
 from robocell.view import (
@@ -25,7 +26,6 @@ from robocell.view import (
     robot_scene,
 )
 from robocell.view.html import meshcat_bundle, view_page
-from test_cell_report import _chromium, _console_errors, _run_chromium
 
 
 @pytest.fixture(scope="module")
@@ -252,13 +252,12 @@ def test_cli_view_robot_and_cell(cli, root, tmp_path):
 
 # ---------------------------------------------------------------------------- headless Chromium
 
+# One Chromium per pytest worker (the `browser` fixture, tests/browser.py). The demo report
+# is loaded once per module (and worker): each test drives that page through its test hook
+# by changing the address fragment, which the page answers without reloading, and sets
+# the time it looks at itself, so the tests do not depend on one another's order.
 
-@pytest.fixture(scope="module")
-def chromium():
-    exe = _chromium()
-    if exe is None:
-        pytest.skip("headless Chromium not installed (apt-get install chromium); the 3D view is not rendered")
-    return exe
+WINDOW = (1280, 2000)
 
 
 @pytest.fixture(scope="module")
@@ -267,26 +266,32 @@ def demo_page(tmp_path_factory, demo_dict):
     return write_report(demo_dict, out)
 
 
-def _page_test(exe: str, page: Path, tmp: Path, fragment: str, *extra: str) -> dict:
-    """Run the page's hash-driven test hook in headless Chromium and return its JSON."""
-    url_page = page.with_name(page.name)  # same file; the fragment goes on the URI
-    r = _run_chromium_uri(exe, url_page.as_uri() + "#" + fragment, tmp, "--dump-dom", *extra)
-    assert _console_errors(r.stderr) == [], _console_errors(r.stderr)
-    m = re.search(r'<pre id="robocell-test">(.*?)</pre>', r.stdout, flags=re.S)
-    assert m, r.stdout[-2000:] + r.stderr[-2000:]
-    import html
-
-    return json.loads(html.unescape(m.group(1)))
+@pytest.fixture(scope="module")
+def demo_loaded(browser, demo_page):
+    """The demo report, loaded once, its 3D view ready, without console errors."""
+    with browser.open(demo_page, viewport=WINDOW, wait_for='[data-view-ready="yes"]') as page:
+        assert page.problems() == []
+        yield page
 
 
-def _run_chromium_uri(exe: str, uri: str, tmp: Path, *extra: str):
-    """test_cell_report's Chromium run (software WebGL), for a URI with a fragment."""
-    from test_cell_report import run_chromium_at
+@pytest.fixture
+def demo_view(demo_loaded):
+    """The shared demo page for one test; what the page logs meanwhile fails the test."""
+    mark = demo_loaded.mark()
+    yield demo_loaded
+    assert demo_loaded.problems(since=mark) == []
 
-    return run_chromium_at(exe, uri, tmp, *extra)
+
+def _page_test(browser, page: Path, fragment: str) -> dict:
+    """Open ``page#fragment`` in a fresh page, return the JSON of its hash-driven test hook;
+    the page must log no console error."""
+    with browser.open(page, fragment) as p:
+        out = p.test_result()
+        assert p.problems() == []
+    return out
 
 
-def test_page_poses_equal_fk_of_the_planned_joint_values(chromium, tmp_path, demo, demo_page, demo_dict):
+def test_page_poses_equal_fk_of_the_planned_joint_values(demo_view, demo, demo_dict):
     scene = cell_scene(demo_dict)
     seg = scene["tracks"]["R1"][3]
     times = [
@@ -296,7 +301,7 @@ def test_page_poses_equal_fk_of_the_planned_joint_values(chromium, tmp_path, dem
         0.5 * (seg["end"] + scene["tracks"]["R1"][4]["start"]),  # at rest between moves
         scene["duration"] - 1.0,
     ]
-    out = _page_test(chromium, demo_page, tmp_path, "test=poses:" + ",".join(repr(t) for t in times))
+    out = demo_view.hook("test=poses:" + ",".join(repr(t) for t in times))
     robot = demo.plan.robot
     assert len(out["poses"]) == len(times)
     for item in out["poses"]:
@@ -313,40 +318,25 @@ def test_page_poses_equal_fk_of_the_planned_joint_values(chromium, tmp_path, dem
     )
 
 
-def _shot(chromium: str, page: Path, tmp: Path, t: float, name: str) -> np.ndarray:
-    import matplotlib.image
-
-    png = tmp / f"{name}.png"
-    r = _run_chromium_uri(
-        chromium,
-        page.as_uri() + f"#t={t}",
-        tmp,
-        f"--screenshot={png}",
-        WINDOW,
-        "--hide-scrollbars",
-        "--virtual-time-budget=2000",
-    )
-    assert png.is_file(), r.stderr[-2000:]
-    assert _console_errors(r.stderr) == []
-    return matplotlib.image.imread(png)[..., :3]
+def _shot(view, t: float) -> np.ndarray:
+    """The viewport (WINDOW) showing time t: the hook sets the time and renders the frame
+    before it answers."""
+    assert view.hook(f"t={t}&test=screen")["screen"]["time"] == pytest.approx(t)
+    return view.screenshot()
 
 
-WINDOW = "--window-size=1280,2000"
-
-
-def test_canvas_not_blank_and_moves_where_the_robot_is(chromium, tmp_path, demo_page, demo_dict):
+def test_canvas_not_blank_and_moves_where_the_robot_is(demo_view, demo_dict):
     scene = cell_scene(demo_dict)
     t1 = scene["tracks"]["R1"][0]["start"] + 1.0
     t2 = scene["tracks"]["R1"][3]["start"] + 3.0
-    a = _shot(chromium, demo_page, tmp_path, t1, "a")
-    b = _shot(chromium, demo_page, tmp_path, t2, "b")
-    info = _page_test(chromium, demo_page, tmp_path, f"test=screen;screenat:{t1},{t2}", WINDOW)
+    a = _shot(demo_view, t1)
+    b = _shot(demo_view, t2)
+    info = demo_view.hook(f"test=screen;screenat:{t1},{t2}")
     x0, y0, x1, y1 = (round(v) for v in info["screen"]["canvas"])
     assert x1 - x0 > 600 and y1 - y0 > 400 and y1 <= a.shape[0], info
     canvas = a[y0:y1, x0:x1]
-    rgb = np.round(canvas * 255).astype(np.uint32)
-    colours = len(np.unique((rgb[..., 0] << 16) | (rgb[..., 1] << 8) | rgb[..., 2]))
-    assert colours > 300, f"the 3D canvas looks blank: {colours} colours"
+    n = colours(canvas)
+    assert n > 300, f"the 3D canvas looks blank: {n} colours"
     # The robot's orange links cover part of the canvas.
     orange = (
         (canvas[..., 0] > 0.75) & (canvas[..., 1] > 0.35) & (canvas[..., 1] < 0.7) & (canvas[..., 2] < 0.3)
@@ -366,14 +356,14 @@ def test_canvas_not_blank_and_moves_where_the_robot_is(chromium, tmp_path, demo_
     assert inside.mean() > 0.9, f"only {inside.mean():.0%} of the changed pixels are near the robot"
 
 
-def test_gantt_click_moves_the_scene(chromium, tmp_path, demo_page, demo_dict):
+def test_gantt_click_moves_the_scene(demo_view, demo_dict):
     gantt = demo_dict["timing"]["gantt"]
     k = next(
         i
         for i, g in enumerate(gantt)
         if g["resource"] == "robot R1" and g["kind"] == "moving_loaded" and i > 4
     )
-    out = _page_test(chromium, demo_page, tmp_path, f"t=1.0&test=click:gantt-bar-{k}")
+    out = demo_view.hook(f"t=1.0&test=click:gantt-bar-{k}")
     assert out["click"]["found"]
     assert out["click"]["time"] == pytest.approx(gantt[k]["start"], abs=1e-9)
     assert out["click"]["slider"] == pytest.approx(gantt[k]["start"], abs=0.01)
@@ -383,9 +373,9 @@ def test_gantt_click_moves_the_scene(chromium, tmp_path, demo_page, demo_dict):
     assert g["scale"] > 0
 
 
-def test_several_robot_net_labels_do_not_overlap(chromium, tmp_path, two):
+def test_several_robot_net_labels_do_not_overlap(browser, tmp_path, two):
     index = write_report(two.to_dict(), tmp_path / "two")
-    out = _page_test(chromium, index, tmp_path, 'test=boxes:[id^="petri-label-"]')
+    out = _page_test(browser, index, 'test=boxes:[id^="petri-label-"]')
     boxes = out["boxes"]
     net = two.to_dict()["petri"]
     assert len(boxes) == len(net["places"]) + len(net["transitions"])
@@ -410,25 +400,27 @@ def test_demo_report_is_self_contained(demo_page):
     assert "<script src" not in page and meshcat_bundle()[-300:] in page
 
 
-def test_demo_report_is_small_and_renders(chromium, tmp_path, demo_page):
+def test_demo_report_is_small_and_renders(demo_view, demo_page):
     """Size and a first 3D frame; how fast it renders is measured in bench/view_bench.py
     (speed belongs in benchmarks, not in tests)."""
     assert demo_page.stat().st_size < 5 * 2**20
-    ready = _page_test(chromium, demo_page, tmp_path, "test=screen")["ready_ms"]
+    ready = demo_view.hook("test=screen")["ready_ms"]
     assert ready is not None and ready > 0
 
 
-def test_robot_page_renders(chromium, tmp_path):
+def test_robot_page_renders(browser, tmp_path):
     page = ViewDisplay(robot_scene(Robot.load("puma560"), np.radians([0, -30, 30, 0, 45, 0]))).save(
         tmp_path / "puma.html"
     )
-    out = _page_test(chromium, page, tmp_path, "test=poses:0")
+    with browser.open(page, "test=poses:0") as p:
+        out = p.test_result()
+        dom = p.dom()
+        assert p.problems() == []
     got = np.asarray(out["poses"][0]["poses"]["robot"])
     robot = Robot.load("puma560")
     q = np.radians([0, -30, 30, 0, 45, 0])
     np.testing.assert_allclose(got[:-1], robot.fkine_all(q), atol=1e-9)
-    r = _run_chromium(chromium, page, tmp_path, "--dump-dom")
-    assert 'data-view-ready="yes"' in r.stdout
+    assert 'data-view-ready="yes"' in dom
 
 
 # ---------------------------------------------------------------------------- URDF visuals
@@ -521,11 +513,11 @@ def test_urdf_visuals_hang_on_their_frames(urdf_arm):
     assert resolve_mesh("../meshes/upper.stl", urdf_arm).is_file()
 
 
-def test_urdf_page_renders_with_its_meshes(chromium, tmp_path, urdf_arm, cli):
+def test_urdf_page_renders_with_its_meshes(browser, tmp_path, urdf_arm, cli):
     out = tmp_path / "arm.html"
     r = cli("view", str(urdf_arm), "--q", "30,-40", "--deg", "-o", str(out), "--no-open")
     assert r.returncode == 0 and "not drawn: mesh ../meshes/missing.stl" in r.stderr
-    res = _page_test(chromium, out, tmp_path, "test=poses:0;screen")
+    res = _page_test(browser, out, "test=poses:0;screen")
     robot = Robot.load(urdf_arm)
     q = np.radians([30, -40])
     np.testing.assert_allclose(
@@ -544,11 +536,13 @@ def test_a_cell_robot_from_urdf_keeps_its_meshes(urdf_arm):
     json.dumps(layout_robot)  # result.json can hold it
 
 
-def test_collision_is_highlighted_at_its_time(chromium, tmp_path):
+def test_collision_is_highlighted_at_its_time(browser, tmp_path):
     from robocell.view import write_view
 
     page = write_view(cell_scene(_collision_result()), tmp_path / "hit.html")
-    at = _page_test(chromium, page, tmp_path, "t=0.5&test=screen")["screen"]
+    with browser.open(page, "t=0.5&test=screen") as p:
+        at = p.test_result()["screen"]
+        away = p.hook("t=2.0&test=screen")["screen"]  # the same page, later
+        assert p.problems() == []
     assert at["alarm"].startswith("move 1: collision: the arm comes 28.3 mm inside the clearance of M2 table")
-    away = _page_test(chromium, page, tmp_path, "t=2.0&test=screen")["screen"]
     assert away["alarm"] == ""
