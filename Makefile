@@ -29,9 +29,10 @@ $(VENV)/.ready: requirements-dev.txt
 	touch $@
 
 # The test peers (requirements-peers.txt: Pinocchio, the vendor URDF collections,
-# spatialmath …) are only needed by pytest, so `make test` installs them beside the
-# Rust tests instead of before the build.
-$(VENV)/.peers: $(VENV)/.ready requirements-peers.txt | $(AFTER_BUILD)
+# spatialmath, Playwright …) are only needed by pytest: `make demo` never installs them,
+# and `make test` installs them right after the dev requirements, while the Rust
+# libraries still compile (never while maturin's own pip writes the venv).
+$(VENV)/.peers: $(VENV)/.ready requirements-peers.txt
 	$(PIP) install --quiet -r requirements-peers.txt
 	touch $@
 
@@ -47,7 +48,7 @@ rust-libs:
 	$(CARGO) build --profile $(PROFILE) $(RUST_LIBS)
 
 # Build the native extension (the shared `develop` profile) and install the package into .venv.
-develop: setup rust-libs
+develop: setup rust-libs $(TEST_PEERS)
 	$(VENV)/bin/maturin develop --profile $(PROFILE) --quiet
 
 # The fully optimised extension (fat LTO), for the Python benchmarks.
@@ -59,15 +60,15 @@ demo:
 	$(MAKE) --no-print-directory -j2 develop
 	$(VENV)/bin/robocell cell run examples/cells/two_machine_cell.yaml --out out/demo --force
 
-# One `make -j3`: pip and the Rust libraries first, side by side; then the extension; then
-# the Rust tests, the Python tests and the lints side by side: cargo test and clippy take
-# turns on the build directory while pytest's workers fill the cores their link steps and
-# the suite's slow tail leave idle (--output-sync keeps each job's output together). The
-# Rust tests wait for the extension so that they do not hold cargo's build-directory lock
-# while it would build.
+# One `make -j3`: pip (the dev requirements, then the test peers) and the Rust libraries
+# first, side by side; then the extension; then the Rust tests, the Python tests and the
+# lints side by side: cargo test and clippy take turns on the build directory while
+# pytest's workers fill the cores their link steps and the suite's slow tail leave idle
+# (--output-sync keeps each job's output together). The Rust tests wait for the extension
+# so that they do not hold cargo's build-directory lock while it would build.
 test:
 	$(MAKE) --no-print-directory -j3 --output-sync=target run-rust-tests run-python-tests run-lints \
-		AFTER_BUILD=develop
+		AFTER_BUILD=develop TEST_PEERS=$(VENV)/.peers
 
 # robocell-bench holds the criterion benchmarks only: the tests never compile criterion.
 CARGO_TEST := $(CARGO) test --workspace --exclude robocell-py --exclude robocell-bench --profile $(PROFILE)

@@ -99,6 +99,28 @@ impl Document {
         })
     }
 
+    /// Parse JSON that a program wrote (`json.dumps` of a Python dict, say): serde_json
+    /// reads it several times faster than the located reader, and a line and column in
+    /// machine-written text would tell its reader nothing (errors still name the field
+    /// path). Whatever the fast reader would take differently from the located one goes
+    /// to the located reader, whose message then says what is wrong: text over the size
+    /// limit, a NUL byte, anything that is not plain JSON (NaN, a number out of range, a
+    /// nesting deeper than serde_json's 128 levels), more values than the limit, and
+    /// integers too large for 64 bits (serde_json would keep them as floats). One
+    /// difference stays: of a key given twice the last value is kept, where the located
+    /// reader refuses the text (a Python dict has no repeated keys).
+    pub fn parse_generated(text: &str, file: &str) -> Result<Document, DocError> {
+        let limits = &DEFAULT_LIMITS;
+        if text.len() as u64 <= limits.max_bytes && !text.contains('\0') {
+            if let Ok(value) = serde_json::from_str::<Value>(text) {
+                if plain_within(&value, limits) {
+                    return Ok(Document::from_value(value, file));
+                }
+            }
+        }
+        Document::parse_with(text, file, limits)
+    }
+
     /// A document built in code (from a Python dict, say); it has no positions.
     pub fn from_value(value: Value, file: &str) -> Document {
         Document {
@@ -167,6 +189,33 @@ impl Document {
             self.error_at(&path, humanize(&e.into_inner().to_string()))
         })
     }
+}
+
+/// True when a value parsed by serde_json reads the same as the located reader would
+/// read it: within the depth and value-count limits, and no integer beyond 64 bits
+/// (which serde_json keeps as an integral float of at least 2^53).
+fn plain_within(value: &Value, limits: &Limits) -> bool {
+    let mut nodes = 0usize;
+    let mut stack = vec![(value, 0usize)];
+    while let Some((v, depth)) = stack.pop() {
+        nodes += 1;
+        if nodes > limits.max_nodes || depth > limits.max_depth {
+            return false;
+        }
+        match v {
+            Value::Array(items) => stack.extend(items.iter().map(|x| (x, depth + 1))),
+            Value::Object(map) => stack.extend(map.values().map(|x| (x, depth + 1))),
+            Value::Number(n) => {
+                if let Some(f) = n.as_f64().filter(|_| n.is_f64()) {
+                    if f.fract() == 0.0 && f.abs() >= 9_007_199_254_740_992.0 {
+                        return false;
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    true
 }
 
 fn join_path(base: &str, inner: &str) -> String {
@@ -520,6 +569,43 @@ mod tests {
     struct Top {
         name: String,
         rows: Vec<Row>,
+    }
+
+    #[test]
+    fn generated_json_reads_as_the_located_reader_reads_it() {
+        let texts = [
+            r#"{"name": "x", "rows": [{"a": 1}, {"a": 2.5, "b": "q"}]}"#,
+            r#"{"a": -3, "b": [true, null, 1e-3, "é"], "c": {}}"#,
+            r#"[1, 2, 3]"#,
+        ];
+        for t in texts {
+            let fast = Document::parse_generated(t, "g").unwrap();
+            assert_eq!(fast.value, Document::parse(t, "g").unwrap().value, "{t}");
+            assert!(fast.location("a").is_none()); // machine-written: no positions
+        }
+        // What serde_json would take differently goes to the located reader's message.
+        for (t, needle) in [
+            (r#"{"a": NaN}"#, "a"),
+            (r#"{"a": 100000000000000000000000000000}"#, "1e+29"),
+        ] {
+            let fast = Document::parse_generated(t, "g");
+            let located = Document::parse(t, "g");
+            match (&fast, &located) {
+                (Err(f), Err(l)) => assert_eq!(f.to_string(), l.to_string()),
+                (Ok(f), Ok(l)) => assert_eq!(f.value, l.value),
+                _ => panic!("{t}: fast {fast:?} vs located {located:?}"),
+            }
+            let shown = match &fast {
+                Err(e) => e.to_string(),
+                Ok(d) => d.value.to_string(),
+            };
+            assert!(shown.contains(needle), "{t}: {shown}");
+        }
+        let deep = format!("{}{}", "[".repeat(200), "]".repeat(200));
+        let e = Document::parse_generated(&deep, "g")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("nested"), "{e}");
     }
 
     #[test]

@@ -187,6 +187,16 @@ impl PetriNet {
         Ok(PetriNet { net: Arc::new(net) })
     }
 
+    /// Build from JSON text that a program wrote (`Net.from_dict`): read by the fast
+    /// JSON reader (errors name the field, not a line of the generated text).
+    #[staticmethod]
+    #[pyo3(signature = (text, source = "<dict>"))]
+    fn from_json(text: &str, source: &str) -> PyResult<PetriNet> {
+        let doc = Document::parse_generated(text, source).map_err(|e| errors::doc_error(&e))?;
+        let net = petri::description::from_document(&doc).map_err(to_py)?;
+        Ok(PetriNet { net: Arc::new(net) })
+    }
+
     /// Parse PNML text.
     #[staticmethod]
     #[pyo3(signature = (text, source = "<pnml>"))]

@@ -138,7 +138,7 @@ class Net:
             text = json.dumps(description)
         except (TypeError, ValueError) as e:
             raise InputError(f"the net description is not JSON-serialisable: {e}") from None
-        return cls._wrap(_native.PetriNet.from_text(text, source), source)
+        return cls._wrap(_native.PetriNet.from_json(text, source), source)
 
     @classmethod
     def from_pnml(cls, text: str, source: str = "<pnml>") -> Net:
@@ -167,7 +167,7 @@ class Net:
     @property
     def _n(self) -> Any:
         if self._native_net is None:
-            self._native_net = _native.PetriNet.from_text(json.dumps(self._desc), self._source)
+            self._native_net = _native.PetriNet.from_json(json.dumps(self._desc), self._source)
             self._desc = json.loads(self._native_net.to_json())
             self._desc.setdefault("arcs", [])
         return self._native_net
