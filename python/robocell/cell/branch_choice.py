@@ -30,7 +30,6 @@ import numpy as np
 from robocell.cell import timing
 from robocell.cell.branches import best_key
 from robocell.cell.description import LoadedCell
-from robocell.cell.logic import Initial
 from robocell.cell.planner import CellPlan, move_bounds, operation_durations, plan_cycle, step_durations
 from robocell.cell.scenes import ServiceCycle, with_durations
 from robocell.errors import RobocellError
@@ -103,17 +102,10 @@ def _candidates(lc: LoadedCell, plan: CellPlan) -> list[int]:
     return [b.branch for b in ok if b.metrics[key] <= bound]
 
 
-def _initial(cycle: ServiceCycle) -> Initial:
-    """The initial marking a cycle is timed from: an optimal service order starts with the
-    machines holding parts as its order implies (robocell.cell.service_order), the
-    textbook scenes and custom orders with every machine full."""
-    return "consistent" if cycle.scene == "optimal" else "full"
-
-
 def _rank(lc: LoadedCell, branch: int, plan: CellPlan, cycle: ServiceCycle) -> _Planned:
     """A planned cycle ranked by (has failures, planned cycle time); inf when it cannot be timed."""
     try:
-        t = timing.time_cycle(lc.cell, cycle, initial=_initial(cycle)).cycle_time
+        t = timing.time_cycle(lc.cell, cycle, initial=cycle.initial).cycle_time
     except (RobocellError, ValueError):
         t = float("inf")
     return _Planned(bool(plan.failures), float(t), branch, plan, cycle)
@@ -127,7 +119,7 @@ def _bound(lc: LoadedCell, cycle: ServiceCycle, branch: int, plan: CellPlan) -> 
         return None
     durations = {**operation_durations(lc, cycle), **moves}
     try:
-        t, monotone = timing.cycle_time(lc.cell, with_durations(cycle, durations), _initial(cycle))
+        t, monotone = timing.cycle_time(lc.cell, with_durations(cycle, durations), cycle.initial)
     except (RobocellError, ValueError):
         return None
     return t if monotone else None

@@ -51,12 +51,11 @@ from typing import Any, Literal
 import numpy as np
 
 from robocell.cell.description import Cell, Equipment
-from robocell.cell.scenes import Action, Move, Operation, ServiceCycle
+from robocell.cell.scenes import Action, Initial, Move, Operation, ServiceCycle
 from robocell.errors import InputError
 from robocell.petri import Invariant, Net
 
 Detail = Literal["timed", "logic", "textbook"]
-Initial = Literal["full", "consistent"]
 DETAILS = ("timed", "logic", "textbook")
 
 
@@ -833,14 +832,17 @@ def _textbook_single_position(cell: Cell, cycle: ServiceCycle) -> CellNet:
 # ---- orders that are not one of the standard scenes ------------------------------------
 
 
-def custom_cycle(cell: Cell, order: Sequence[str | tuple[str, ...]], scene: str = "custom") -> ServiceCycle:
+def custom_cycle(
+    cell: Cell, order: Sequence[str | tuple[str, ...]], scene: str = "custom", initial: Initial = "full"
+) -> ServiceCycle:
     """A service cycle from an explicit order of operations, e.g.
     ``["take H1", "load TO1", "unload TO1", …]`` or tuples ``("load", "TO1", "G2")``.
 
     The gripper defaults to the first gripper; a take/unload's item is ``"blank"`` at a
     store or storage position and the machine's id at a machine, a load/put carries what
     the gripper holds. Moves are inserted between operations at different equipment.
-    The order is not checked for sense: that is what :func:`verify` is for."""
+    ``initial`` is the machines' state the cycle starts from (:data:`Initial`). The order
+    is not checked for sense: that is what :func:`verify` is for."""
     from robocell.cell.scenes import _with_moves
 
     eq = _equipment(cell)
@@ -893,7 +895,7 @@ def custom_cycle(cell: Cell, order: Sequence[str | tuple[str, ...]], scene: str 
         ops.append(Operation(action, e_id, g, hold, item=item))  # type: ignore[arg-type]
     if not ops:
         raise InputError("the order is empty")
-    return ServiceCycle(scene, _with_moves(ops))
+    return ServiceCycle(scene, _with_moves(ops), initial)
 
 
 def forward_cycle(cell: Cell) -> ServiceCycle:

@@ -71,10 +71,18 @@ class Move:
         return f"{'loaded' if self.loaded else 'empty'} {self.source}→{self.target}"
 
 
+#: The machines' state at the start of a cycle (robocell.cell.logic): ``"full"``, every
+#: machine holds a part (the textbook's scenes); ``"consistent"``, a machine holds one
+#: only if the cycle unloads it before it loads it (a service order found by search).
+Initial = Literal["full", "consistent"]
+
+
 @dataclass
 class ServiceCycle:
     scene: str
     steps: list[Operation | Move] = field(default_factory=list)
+    #: The initial marking it is verified and timed from.
+    initial: Initial = "full"
 
     @property
     def operations(self) -> list[Operation]:
@@ -197,4 +205,4 @@ def _with_moves(ops: list[Operation]) -> list[Operation | Move]:
 def with_durations(cycle: ServiceCycle, durations: dict[int, float]) -> ServiceCycle:
     """A copy with step ``i``'s duration set from ``durations[i]`` (s)."""
     steps = [replace(s, duration=durations.get(i, s.duration)) for i, s in enumerate(cycle.steps)]
-    return ServiceCycle(cycle.scene, steps)
+    return ServiceCycle(cycle.scene, steps, cycle.initial)

@@ -307,8 +307,9 @@ def ranked_orders(lc: LoadedCell, travel: TravelTimes, found: Any) -> list[Ranke
 
 
 def order_cycle(lc: LoadedCell, order: list[str]) -> ServiceCycle:
-    """The service cycle of an order found by the scheduler (scene ``optimal``)."""
-    return custom_cycle(lc.cell, order, scene="optimal")
+    """The service cycle of an order found by the scheduler (scene ``optimal``), timed
+    with the machines holding parts as its order implies."""
+    return custom_cycle(lc.cell, order, scene="optimal", initial="consistent")
 
 
 #: How many of the scheduler's best cycles are planned in full (their estimates use the
