@@ -260,3 +260,41 @@ def test_npod_takes_an_se3_pose_like_its_platform_pose() -> None:
     np.testing.assert_array_equal(pod.cone_angles(moved), pod.cone_angles(platform))
     batch = pod.ik([moved, moved])
     np.testing.assert_array_equal(np.asarray(batch.lengths)[1], pod.ik(platform).lengths)
+
+
+def test_one_matrix_rigid_test_agrees_with_the_batch_test():
+    """check_rigid's plain-float test of one 4x4 accepts exactly what its vectorised batch
+    test accepts: rigid transforms, near-rigid ones within the tolerance; not reflections,
+    bad last rows, non-finite values or rotations off by more than the tolerance."""
+    from robocell.errors import InputError
+    from robocell.spatial.pose import RIGID_TOLERANCE, _is_rigid_4x4, check_rigid
+
+    rng = np.random.default_rng(7)
+    cases = []
+    for _ in range(200):
+        q, _r = np.linalg.qr(rng.normal(size=(3, 3)))
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = q, rng.normal(size=3)
+        kind = rng.integers(6)
+        if kind == 1:
+            T[:3, :3] += rng.normal(size=(3, 3)) * RIGID_TOLERANCE * rng.choice([0.1, 10.0])
+        elif kind == 2:
+            T[3, rng.integers(4)] += rng.choice([1e-10, 1e-8])
+        elif kind == 3:
+            T[rng.integers(4), rng.integers(4)] = rng.choice([np.nan, np.inf])
+        elif kind == 4:
+            T[:3, 0] *= -1.0  # a reflection flips the determinant's sign either way
+        cases.append(T)
+
+    def batch_ok(T):
+        try:
+            check_rigid(np.stack([T, np.eye(4)]))  # a batch of two never takes the one-matrix path
+            return True
+        except InputError:
+            return False
+
+    verdicts = [(_is_rigid_4x4(T.tolist()), batch_ok(T)) for T in cases]
+    assert all(a == b for a, b in verdicts)
+    assert {a for a, _ in verdicts} == {True, False}
+    for T in cases:  # and the public check raises (the batch's message) exactly when refused
+        assert (check_rigid(T) is T) if batch_ok(T) else pytest.raises(InputError, check_rigid, T)

@@ -80,6 +80,8 @@ def check_rigid(a: Array, what: str = "T") -> Array:
     matrix and what is wrong)."""
     if a.ndim < 2 or a.shape[-2:] != (4, 4):
         raise InputError(f"{what} must have shape (4, 4) or (N, 4, 4), got {a.shape}")
+    if a.ndim == 2 and _is_rigid_4x4(a.tolist()):
+        return a  # one matrix, the common case: plain floats are ~10x cheaper than the batch test
     batch = a.reshape(-1, 4, 4)
     r = batch[:, :3, :3]
     row_err = np.abs(batch[:, 3] - (0.0, 0.0, 0.0, 1.0)).max(axis=1)
@@ -101,6 +103,27 @@ def check_rigid(a: Array, what: str = "T") -> Array:
             f"(‖RᵀR − I‖ = {orth_err[k]:.3g}, det = {det[k]:.6g})"
         )
     return a
+
+
+def _is_rigid_4x4(m: list[list[float]]) -> bool:
+    """The test of :func:`check_rigid` on one matrix, as plain floats (no message)."""
+    if not all(math.isfinite(x) for row in m for x in row):
+        return False
+    if max(abs(m[3][0]), abs(m[3][1]), abs(m[3][2]), abs(m[3][3] - 1.0)) > 1e-9:
+        return False
+    c = [(m[0][j], m[1][j], m[2][j]) for j in range(3)]  # the rotation block's columns
+    for i in range(3):
+        for j in range(i, 3):
+            d = c[i][0] * c[j][0] + c[i][1] * c[j][1] + c[i][2] * c[j][2]
+            if abs(d - (1.0 if i == j else 0.0)) > RIGID_TOLERANCE:
+                return False
+    # det R = c0 · (c1 × c2)
+    det = (
+        c[0][0] * (c[1][1] * c[2][2] - c[1][2] * c[2][1])
+        - c[0][1] * (c[1][0] * c[2][2] - c[1][2] * c[2][0])
+        + c[0][2] * (c[1][0] * c[2][1] - c[1][1] * c[2][0])
+    )
+    return det >= 0.0
 
 
 def _unit_scale(unit: str) -> float:
