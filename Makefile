@@ -93,12 +93,15 @@ run-checks: $(AFTER_BUILD)
 	# tests and benches may unwrap: a failed setup is a failed test
 	$(CARGO) clippy --workspace --tests --benches --profile $(PROFILE) --quiet -- -D warnings \
 		-A clippy::unwrap_used -A clippy::expect_used -A clippy::panic
-	$(VENV)/bin/ruff check python tests bench examples
+	$(VENV)/bin/ruff check python tests bench examples tools
+	$(VENV)/bin/ruff format --check python tests bench examples tools
 
 lint: setup
 	$(MAKE) --no-print-directory run-lints
 run-lints: $(AFTER_BUILD) run-checks
 	$(PY) -m mypy.stubtest robocell._native --allowlist stubtest-allowlist.txt
+	# the typed API: the package type-checks (pyproject [tool.mypy], pydantic plugin)
+	$(PY) -m mypy
 	$(PY) -m robocell.schema_gen --check
 
 schema: develop

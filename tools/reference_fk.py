@@ -47,6 +47,7 @@ ANGLE = {"rad": 1.0, "deg": math.pi / 180.0}
 
 # ---- elementary transforms -------------------------------------------------------------
 
+
 def rot_x(t: float) -> np.ndarray:
     c, s = math.cos(t), math.sin(t)
     return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
@@ -81,23 +82,27 @@ def modified_dh(alpha_prev: float, a_prev: float, theta: float, s: float) -> np.
 def standard_dh_closed(theta: float, s: float, a: float, alpha: float) -> np.ndarray:
     """Textbook eq. 4.1 (§4.2) with its printed (2,2) element cθ·sα corrected to cθ·cα."""
     ct, st, ca, sa = math.cos(theta), math.sin(theta), math.cos(alpha), math.sin(alpha)
-    return np.array([
-        [ct, -st * ca, st * sa, a * ct],
-        [st, ct * ca, -ct * sa, a * st],
-        [0, sa, ca, s],
-        [0, 0, 0, 1.0],
-    ])
+    return np.array(
+        [
+            [ct, -st * ca, st * sa, a * ct],
+            [st, ct * ca, -ct * sa, a * st],
+            [0, sa, ca, s],
+            [0, 0, 0, 1.0],
+        ]
+    )
 
 
 def modified_dh_closed(alpha_prev: float, a_prev: float, theta: float, s: float) -> np.ndarray:
     """Craig, Introduction to Robotics, eq. (3.6)."""
     ct, st, ca, sa = math.cos(theta), math.sin(theta), math.cos(alpha_prev), math.sin(alpha_prev)
-    return np.array([
-        [ct, -st, 0, a_prev],
-        [st * ca, ct * ca, -sa, -sa * s],
-        [st * sa, ct * sa, ca, ca * s],
-        [0, 0, 0, 1.0],
-    ])
+    return np.array(
+        [
+            [ct, -st, 0, a_prev],
+            [st * ca, ct * ca, -sa, -sa * s],
+            [st * sa, ct * sa, ca, ca * s],
+            [0, 0, 0, 1.0],
+        ]
+    )
 
 
 def fixed_transform(desc: dict | None, lu: float, au: float) -> np.ndarray:
@@ -113,6 +118,7 @@ def fixed_transform(desc: dict | None, lu: float, au: float) -> np.ndarray:
 
 
 # ---- the robot as read from its file ----------------------------------------------------
+
 
 class Robot:
     def __init__(self, path: Path):
@@ -178,6 +184,7 @@ class Robot:
 
 # ---- independent closed forms -----------------------------------------------------------
 
+
 def puma_closed_form(rob: Robot, q) -> np.ndarray:
     """Puma 560 T_06 in closed form (the Paul & Shimano 1979 / Paul 1981 solution,
     written for Corke's link twists α = +90°, 0, −90°, +90°, −90°, 0; Paul and Lee use
@@ -201,16 +208,20 @@ def puma_closed_form(rob: Robot, q) -> np.ndarray:
     c6, s6 = math.cos(q6), math.sin(q6)
     r = a2 * c2 + a3 * c23 - d4 * s23
     p = np.array([c1 * r + s1 * d3, s1 * r - c1 * d3, a2 * s2 + a3 * s23 + d4 * c23])
-    r03 = np.array([
-        [c1 * c23, -s1, -c1 * s23],
-        [s1 * c23, c1, -s1 * s23],
-        [s23, 0, c23],
-    ])
-    r36 = np.array([
-        [c4 * c5 * c6 - s4 * s6, -c4 * c5 * s6 - s4 * c6, -c4 * s5],
-        [s4 * c5 * c6 + c4 * s6, -s4 * c5 * s6 + c4 * c6, -s4 * s5],
-        [s5 * c6, -s5 * s6, c5],
-    ])
+    r03 = np.array(
+        [
+            [c1 * c23, -s1, -c1 * s23],
+            [s1 * c23, c1, -s1 * s23],
+            [s23, 0, c23],
+        ]
+    )
+    r36 = np.array(
+        [
+            [c4 * c5 * c6 - s4 * s6, -c4 * c5 * s6 - s4 * c6, -c4 * s5],
+            [s4 * c5 * c6 + c4 * s6, -s4 * c5 * s6 + c4 * c6, -s4 * s5],
+            [s5 * c6, -s5 * s6, c5],
+        ]
+    )
     t = np.eye(4)
     t[:3, :3] = r03 @ r36
     t[:3, 3] = p
@@ -228,10 +239,15 @@ def check_closed_forms(rob: Robot, q, t: np.ndarray) -> list[str]:
         # franka_description's URDF joint origins (xyz, rpy) — a joint-by-joint description
         # that is not the DH table — each followed by Rz(q_i); then the fixed flange joint.
         h = math.pi / 2
-        origins = [((0, 0, 0.333), (0, 0, 0)), ((0, 0, 0), (-h, 0, 0)),
-                   ((0, -0.316, 0), (h, 0, 0)), ((0.0825, 0, 0), (h, 0, 0)),
-                   ((-0.0825, 0.384, 0), (-h, 0, 0)), ((0, 0, 0), (h, 0, 0)),
-                   ((0.088, 0, 0), (h, 0, 0))]
+        origins = [
+            ((0, 0, 0.333), (0, 0, 0)),
+            ((0, 0, 0), (-h, 0, 0)),
+            ((0, -0.316, 0), (h, 0, 0)),
+            ((0.0825, 0, 0), (h, 0, 0)),
+            ((-0.0825, 0.384, 0), (-h, 0, 0)),
+            ((0, 0, 0), (h, 0, 0)),
+            ((0.088, 0, 0), (h, 0, 0)),
+        ]
         u = np.eye(4)
         for (xyz, rpy), qi in zip(origins, q, strict=True):
             u = u @ trans(*xyz) @ rot_z(rpy[2]) @ rot_y(rpy[1]) @ rot_x(rpy[0]) @ rot_z(qi)
@@ -247,15 +263,16 @@ def check_closed_forms(rob: Robot, q, t: np.ndarray) -> list[str]:
     elif rob.name == "rp_arm":
         l2 = float(rob.rows[1]["offset"]) * rob.lu
         q1, q2 = q
-        np.testing.assert_allclose(p, [(l2 + q2) * math.cos(q1), (l2 + q2) * math.sin(q1), 0],
-                                   atol=1e-12)
+        np.testing.assert_allclose(p, [(l2 + q2) * math.cos(q1), (l2 + q2) * math.sin(q1), 0], atol=1e-12)
         done.append("textbook eq. (8.9)")
     elif rob.name == "two_link_planar":
         b1, b2 = (float(r["a"]) * rob.lu for r in rob.rows)
         q1, q2 = q
         np.testing.assert_allclose(
-            p, [b1 * math.cos(q1) + b2 * math.cos(q1 + q2),
-                b1 * math.sin(q1) + b2 * math.sin(q1 + q2), 0], atol=1e-12)
+            p,
+            [b1 * math.cos(q1) + b2 * math.cos(q1 + q2), b1 * math.sin(q1) + b2 * math.sin(q1 + q2), 0],
+            atol=1e-12,
+        )
         np.testing.assert_allclose(t[:3, :3], rot_z(q1 + q2)[:3, :3], atol=1e-12)
         done.append("fig. 8.5 projection equations")
     elif rob.name == "cartesian_ppp":
@@ -272,18 +289,21 @@ def check_closed_forms(rob: Robot, q, t: np.ndarray) -> list[str]:
         a3 = float(rob.rows[2]["a"]) * rob.lu
         q1, q2, q3 = q
         c1, s1, c3, s3 = math.cos(q1), math.sin(q1), math.cos(q3), math.sin(q3)
-        expect = np.array([
-            [-c1 * c3, s1, c1 * s3, -c1 * (a2 + a3 * c3)],
-            [-s1 * c3, -c1, s1 * s3, -s1 * (a2 + a3 * c3)],
-            [s3, 0, c3, q2 + a3 * s3],
-            [0, 0, 0, 1.0],
-        ])
+        expect = np.array(
+            [
+                [-c1 * c3, s1, c1 * s3, -c1 * (a2 + a3 * c3)],
+                [-s1 * c3, -c1, s1 * s3, -s1 * (a2 + a3 * c3)],
+                [s3, 0, c3, q2 + a3 * s3],
+                [0, 0, 0, 1.0],
+            ]
+        )
         np.testing.assert_allclose(t, expect, atol=1e-12)
         done.append("hand-multiplied closed form of T_03 for fig. 5.2")
     return done
 
 
 # ---- cases ------------------------------------------------------------------------------
+
 
 def cases_for(rob: Robot, rng: np.random.Generator) -> list[np.ndarray]:
     lims = rob.limits_si()
@@ -324,17 +344,30 @@ def build(path: Path, rng: np.random.Generator) -> tuple[dict, list[str]]:
         np.testing.assert_allclose(t, rob.fk(q, closed=True), atol=1e-12)
         checks.update(check_closed_forms(rob, q, t))
         cases.append({"q": [float(v) for v in q], "T": [[float(x) for x in row] for row in t]})
-    src = ("tools/reference_fk.py: numpy product of "
-           + ("standard DH Rz(theta)Tz(s)Tx(a)Rx(alpha)" if rob.convention == "standard"
-              else "modified DH Rx(alpha_prev)Tx(a_prev)Rz(theta)Tz(s)")
-           + f" from python/robocell/models/{path.name}, base and tool included; "
-           + "cross-checked against the elementwise DH matrix"
-           + "".join(f"; {c}" for c in sorted(checks))
-           + f". Seed {SEED}; q in SI (rad, m), the joint offset is added inside.")
+    src = (
+        "tools/reference_fk.py: numpy product of "
+        + (
+            "standard DH Rz(theta)Tz(s)Tx(a)Rx(alpha)"
+            if rob.convention == "standard"
+            else "modified DH Rx(alpha_prev)Tx(a_prev)Rz(theta)Tz(s)"
+        )
+        + f" from python/robocell/models/{path.name}, base and tool included; "
+        + "cross-checked against the elementwise DH matrix"
+        + "".join(f"; {c}" for c in sorted(checks))
+        + f". Seed {SEED}; q in SI (rad, m), the joint offset is added inside."
+    )
     types = "".join("R" if rev else "P" for rev in rob.revolute)
-    return ({"robot": rob.name, "convention": rob.convention, "joint_types": types,
-             "units": "q: rad (R) or m (P); T: translation in m",
-             "source": src, "cases": cases}, inertia_warnings(rob))
+    return (
+        {
+            "robot": rob.name,
+            "convention": rob.convention,
+            "joint_types": types,
+            "units": "q: rad (R) or m (P); T: translation in m",
+            "source": src,
+            "cases": cases,
+        },
+        inertia_warnings(rob),
+    )
 
 
 def dump(data: dict) -> str:
@@ -373,9 +406,14 @@ def cross_check_rtb() -> int:
     if abs(puma.links[0].d) < 1e-12:  # RTB versions without the shoulder height in d1
         puma.base = SE3(0, 0, 0.67183)
     shift = np.array([0, -math.pi / 2, 0, 0, 0, 0])
-    models = {"puma560": (puma, None), "stanford": (dh.Stanford(), None), "ur5": (ur5, None),
-              "panda": (panda, None), "scara": (dh.Cobra600(), None),
-              "irb140": (dh.IRB140(), shift)}
+    models = {
+        "puma560": (puma, None),
+        "stanford": (dh.Stanford(), None),
+        "ur5": (ur5, None),
+        "panda": (panda, None),
+        "scara": (dh.Cobra600(), None),
+        "irb140": (dh.IRB140(), shift),
+    }
     status = 0
     for name, (robot, dq) in models.items():
         data = json.loads((OUT / f"{name}.json").read_text(encoding="utf-8"))
@@ -392,8 +430,9 @@ def cross_check_rtb() -> int:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--check", action="store_true", help="compare with committed files")
-    ap.add_argument("--rtb", action="store_true",
-                    help="also compare with Robotics Toolbox for Python (if installed)")
+    ap.add_argument(
+        "--rtb", action="store_true", help="also compare with Robotics Toolbox for Python (if installed)"
+    )
     args = ap.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
     status = 0
@@ -406,8 +445,10 @@ def main() -> int:
         if args.check:
             old = json.loads(target.read_text(encoding="utf-8"))
             for c_old, c_new in zip(old["cases"], data["cases"], strict=True):
-                if not (np.allclose(c_old["q"], c_new["q"], atol=0)
-                        and np.allclose(c_old["T"], c_new["T"], atol=1e-12)):
+                if not (
+                    np.allclose(c_old["q"], c_new["q"], atol=0)
+                    and np.allclose(c_old["T"], c_new["T"], atol=1e-12)
+                ):
                     print(f"MISMATCH {target.name} q={c_new['q']}")
                     status = 1
         else:

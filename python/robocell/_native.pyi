@@ -61,7 +61,9 @@ class MotionSpline:
         jerk_max: list[float] | None = None,
     ) -> list[tuple[int, int, str, float, float, float]]: ...
     def limit_ratio(self, vmax: list[float], amax: list[float]) -> float: ...
-    def scale_to_limits(self, vmax: list[float], amax: list[float], mode: str = "uniform") -> MotionSpline: ...
+    def scale_to_limits(
+        self, vmax: list[float], amax: list[float], mode: str = "uniform"
+    ) -> MotionSpline: ...
     def boundary(
         self,
     ) -> tuple[list[float] | None, list[float] | None, list[float] | None, list[float] | None]: ...
@@ -69,9 +71,13 @@ class MotionSpline:
 @_final_motion
 class MotionPtp:
     @staticmethod
-    def new(law: str, q0: list[float], q1: list[float], duration: float, tp: list[float], tt: list[float]) -> MotionPtp: ...
+    def new(
+        law: str, q0: list[float], q1: list[float], duration: float, tp: list[float], tt: list[float]
+    ) -> MotionPtp: ...
     @staticmethod
-    def minimal_time(law: str, q0: list[float], q1: list[float], vmax: list[float], amax: list[float]) -> MotionPtp: ...
+    def minimal_time(
+        law: str, q0: list[float], q1: list[float], vmax: list[float], amax: list[float]
+    ) -> MotionPtp: ...
     @property
     def duration(self) -> float: ...
     @property
@@ -104,6 +110,7 @@ class MotionCartesianPath:
     def tangents(self, s: _F64Motion) -> _F64Motion: ...
 
 def motion_plan_read(path: str) -> dict[str, _AnyMotion]: ...
+
 # ---- end motion ----
 
 # ---- parallel ----
@@ -113,7 +120,12 @@ import numpy.typing as _npt_parallel
 from typing import Any as _AnyParallel
 from typing import final as _final_parallel
 
-_ConeTuple = tuple[float | None, float | None, list[float] | tuple[float, float, float], list[float] | tuple[float, float, float]]
+_ConeTuple = tuple[
+    float | None,
+    float | None,
+    list[float] | tuple[float, float, float],
+    list[float] | tuple[float, float, float],
+]
 
 @_final_parallel
 class ParallelNPod:
@@ -169,15 +181,24 @@ class ParallelNPod:
         self, position: list[float], triple: list[float]
     ) -> tuple[_npt_parallel.NDArray[_np_parallel.float64], list[float]]: ...
     def joint_positions(
-        self, position: _npt_parallel.NDArray[_np_parallel.float64], rotation: _npt_parallel.NDArray[_np_parallel.float64]
+        self,
+        position: _npt_parallel.NDArray[_np_parallel.float64],
+        rotation: _npt_parallel.NDArray[_np_parallel.float64],
     ) -> _npt_parallel.NDArray[_np_parallel.float64]: ...
     def cone_angles(
-        self, position: _npt_parallel.NDArray[_np_parallel.float64], rotation: _npt_parallel.NDArray[_np_parallel.float64]
+        self,
+        position: _npt_parallel.NDArray[_np_parallel.float64],
+        rotation: _npt_parallel.NDArray[_np_parallel.float64],
     ) -> _npt_parallel.NDArray[_np_parallel.float64]: ...
     def jacobian(
-        self, position: _npt_parallel.NDArray[_np_parallel.float64], rotation: _npt_parallel.NDArray[_np_parallel.float64]
+        self,
+        position: _npt_parallel.NDArray[_np_parallel.float64],
+        rotation: _npt_parallel.NDArray[_np_parallel.float64],
     ) -> tuple[
-        _npt_parallel.NDArray[_np_parallel.float64], _npt_parallel.NDArray[_np_parallel.float64] | None, float, float
+        _npt_parallel.NDArray[_np_parallel.float64],
+        _npt_parallel.NDArray[_np_parallel.float64] | None,
+        float,
+        float,
     ]: ...
     def leg_forces(
         self,
@@ -317,7 +338,9 @@ class PetriGraph:
     def to_json(self) -> str: ...
 
 def petri_net_schema() -> str: ...
-def petri_isomorphic(a: PetriNet, b: PetriNet, max_states: int = 1_000_000, budget: int = 100_000) -> str | None: ...
+def petri_isomorphic(
+    a: PetriNet, b: PetriNet, max_states: int = 1_000_000, budget: int = 100_000
+) -> str | None: ...
 
 # ---- end petri ----
 
@@ -354,7 +377,9 @@ def schedule_evaluate(
     no_wait: list[bool] | None = None,
     swap: float = 0.0,
 ) -> str: ...
-def schedule_textbook(m: int, grippers: int = 1, storage: int = 0) -> list[tuple[str, list[tuple[str, int, int]]]]: ...
+def schedule_textbook(
+    m: int, grippers: int = 1, storage: int = 0
+) -> list[tuple[str, list[tuple[str, int, int]]]]: ...
 
 # ---- end schedule ----
 
@@ -525,7 +550,9 @@ def ik_track(
     posture_gain: float = 0.0,
     solutions: bool = True,
 ) -> tuple[tuple[_F64Ik, _F64Ik, _F64Ik, _F64Ik, _F64Ik], str]: ...
-def ik_line(a: _F64Ik, b: _F64Ik, duration: float, samples: int, law: str = "cosine") -> tuple[list[float], _F64Ik]: ...
+def ik_line(
+    a: _F64Ik, b: _F64Ik, duration: float, samples: int, law: str = "cosine"
+) -> tuple[list[float], _F64Ik]: ...
 def ik_arc(
     a: _F64Ik, via: list[float], b: _F64Ik, duration: float, samples: int, law: str = "cosine"
 ) -> tuple[list[float], _F64Ik]: ...
@@ -535,7 +562,9 @@ def ik_path_deviation(
 def ik_central_differences(t: list[float], q: _F64Ik) -> tuple[_F64Ik, _F64Ik]: ...
 def ik_lagrange(ts: list[float], ys: list[float], at: list[float]) -> list[float]: ...
 def ik_lagrange_polynomial(ts: list[float], ys: list[float]) -> list[float]: ...
-def ik_spline(ts: list[float], ys: list[float], at: list[float]) -> tuple[list[float], list[float], list[float]]: ...
+def ik_spline(
+    ts: list[float], ys: list[float], at: list[float]
+) -> tuple[list[float], list[float], list[float]]: ...
 def ik_rates(
     robot: Robot,
     q: list[float],
@@ -583,7 +612,9 @@ def dyn_rne(
 def dyn_gravload(
     robot: Robot, q: _F64Dyn, gravity: list[float] | None = None, payload: _PayloadDyn = None
 ) -> _F64Dyn: ...
-def dyn_inertia(robot: Robot, q: _F64Dyn, payload: _PayloadDyn = None, motor_inertia: bool = True) -> _F64Dyn: ...
+def dyn_inertia(
+    robot: Robot, q: _F64Dyn, payload: _PayloadDyn = None, motor_inertia: bool = True
+) -> _F64Dyn: ...
 def dyn_coriolis(robot: Robot, q: _F64Dyn, qd: _F64Dyn, payload: _PayloadDyn = None) -> _F64Dyn: ...
 def dyn_accel(
     robot: Robot,

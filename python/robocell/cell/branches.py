@@ -80,7 +80,7 @@ def rest_to_rest_time(dq: Array, vmax: Array, amax: Array) -> float:
 
 def _points_in_order(cycle: ServiceCycle, stations: dict[str, StationPoints]) -> list[tuple[str, str, Array]]:
     """(equipment, "approach"/"part", pose) in the order the cycle first visits them."""
-    out = []
+    out: list[tuple[str, str, Array]] = []
     for op in cycle.operations:
         st = stations.get(op.equipment)
         if st is None or any(e == op.equipment for e, _, _ in out):

@@ -23,6 +23,7 @@ a circle about the robot's first axis, or irregular.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -70,7 +71,7 @@ class Classification:
         }
 
 
-def classification_lines(d: dict[str, Any]) -> list[str]:
+def classification_lines(d: Mapping[str, Any]) -> list[str]:
     """The classification (as in ``result.json``) in three lines, each with its reason."""
     fig = SCHEME_FIGURES.get(int(d["scheme"]), "—")
     return [

@@ -631,7 +631,7 @@ def linked_result_dict(r: LinkedResult) -> dict[str, Any]:
     moves = [{**m, "robot": st.robot_id} for st, d in zip(r.stations, per, strict=True) for m in d["moves"]]
 
     def tagged(key: str) -> list[Any]:
-        out = []
+        out: list[Any] = []
         for st, d in zip(r.stations, per, strict=True):
             for x in d[key]:
                 if isinstance(x, dict):

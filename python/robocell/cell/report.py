@@ -473,6 +473,12 @@ def _summary(r: Mapping[str, Any]) -> str:
     return "\n".join(parts)
 
 
+def _robot_title(rb: Mapping[str, Any]) -> str:
+    """ "R1: ur5" for a robot of a several-robot cell, the model's name alone otherwise."""
+    name = str(rb.get("name", "—"))
+    return f"{rb['id']}: {name}" if rb.get("id") else name
+
+
 def _layout(r: Mapping[str, Any]) -> str:
     from robocell.cell import report_plots as rp
 
@@ -512,7 +518,7 @@ def _layout(r: Mapping[str, Any]) -> str:
         )
     robots = [_dict(x) for x in _list(layout.get("robots"))] or [_dict(layout.get("robot"))]
     note = "".join(
-        f"<p>Robot <b>{_e(((rb.get('id') + ': ') if rb.get('id') else '') + str(rb.get('name', '—')))}</b>, "
+        f"<p>Robot <b>{_e(_robot_title(rb))}</b>, "
         + (
             f"horizontal reach {_num(rb.get('horizontal_reach'), 0, 1000.0)} mm with its tool (dashed circle "
             "around the base: the farthest the tool centre gets from the base's vertical axis, sampled over "
@@ -868,7 +874,7 @@ def _variants(r: Mapping[str, Any]) -> str:
                     _num(v.get("joint_travel"), 1, 180.0 / math.pi),
                     _int_or_num(v.get("moving_joints", "—")),
                     _num(v.get("peak_force_ratio"), 2),
-                    {1.0: "yes", 0.0: '<span class="bad">no</span>'}.get(v.get("collision_free"), "—"),
+                    {1.0: "yes", 0.0: '<span class="bad">no</span>'}.get(v.get("collision_free", -1.0), "—"),
                     '<span class="ok">best</span>' if chosen else (_e(v.get("rejected")) or "—"),
                 ]
             )

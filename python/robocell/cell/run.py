@@ -26,7 +26,7 @@ from robocell.cell.description import LoadedCell, load_cell
 from robocell.cell.geometry import frame_pose, length_scale
 from robocell.cell.planner import CellPlan, PlannedMove, posture, robot_reach
 from robocell.cell.rejection import rejection_reason
-from robocell.cell.scenes import SCENES, ServiceCycle, service_cycle
+from robocell.cell.scenes import SCENES, Operation, ServiceCycle, service_cycle
 from robocell.cell.signals import io_dict
 from robocell.errors import RobocellError
 from robocell.view.chain import view_robot
@@ -289,8 +289,9 @@ def run_cell(
     force: bool = False,
     scene: str | None = None,
     progress: Progress = stderr_progress,
-) -> tuple[CellResult, Path]:
-    """Plan, verify, time and write ``out_dir/index.html`` and ``out_dir/result.json``."""
+) -> tuple[CellResult | LinkedResult, Path]:
+    """Plan, verify, time and write ``out_dir/index.html`` and ``out_dir/result.json``
+    (a :class:`LinkedResult` for a cell of several robots)."""
     from robocell.cell.report import write_report
 
     check_out_dir(Path(out_dir), force)
@@ -355,7 +356,7 @@ def result_dict(r: CellResult) -> dict[str, Any]:
                 "duration": s.duration,
             }
             for i, s in enumerate(r.cycle.steps)
-            if hasattr(s, "action")
+            if isinstance(s, Operation)
         ],
         "fitness": fitness(r),
         "petri": {
@@ -382,7 +383,7 @@ def service_order_dict(r: CellResult) -> dict[str, Any] | None:
     if so is None:
         return None
     rows = {x.scene: x.cycle_time for x in r.scenes}
-    written = r.loaded.cell.scene if not r.loaded.cell.order else "custom"
+    written: str = r.loaded.cell.scene if not r.loaded.cell.order else "custom"
     if written in ("auto", "optimal"):  # compare with the best textbook scene
         written = _fastest(r.scenes)
     as_written = rows.get(written)

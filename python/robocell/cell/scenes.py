@@ -163,7 +163,7 @@ def _two_grippers(c: Cell) -> ServiceCycle:
     if len(c.grippers) < 2:
         raise InputError(f"the two_grippers scene needs two grippers; the cell has {len(c.grippers)}")
     g = [c.grippers[0].id, c.grippers[1].id]
-    hold = {g[0]: None, g[1]: None}
+    hold: dict[str, str | None] = {g[0]: None, g[1]: None}
     ops: list[Operation] = []
 
     def op(action: Action, eq: str, grip: str, item: str) -> None:

@@ -117,10 +117,11 @@ def _closed_pipe() -> int:
     """The reader closed stdout: stop quietly. stdout is pointed at the null device so
     the interpreter's last flush at exit cannot raise again (Python docs, "Note on
     SIGPIPE")."""
-    if sys.stdout is sys.__stdout__:  # the real command, not a caller that replaced stdout
+    # the real command, not a caller that replaced stdout
+    if sys.stdout is not None and sys.stdout is sys.__stdout__:
         try:
             devnull = os.open(os.devnull, os.O_WRONLY)
-            os.dup2(devnull, sys.stdout.fileno())
+            os.dup2(devnull, sys.__stdout__.fileno())
         except (OSError, ValueError):
             pass
     return EXIT_CLOSED_PIPE

@@ -158,9 +158,7 @@ def _quintic(
     T = doc.number("T", top["T"])
     if T <= 0:
         raise doc.error("T", f"T must be > 0 s, got {T:g}")
-    samples = doc.count(
-        "samples", top.get("samples", 201), 2, max_samples, "raise it with --max-samples"
-    )
+    samples = doc.count("samples", top.get("samples", 201), 2, max_samples, "raise it with --max-samples")
     m = quintic(q0 * k, q1 * k, T, samples)
     return SampledMotion(m.t, m.q, m.qd, m.qdd, payload)
 

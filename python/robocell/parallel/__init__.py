@@ -648,8 +648,8 @@ class NPod:
         t = _f64(triple, "triple").reshape(-1)
         if p.size != 3 or t.size != 3:
             raise InputError("position and triple need 3 values each")
-        pts, phi = self._n.textbook_joints([float(x) for x in p], [float(x) for x in t])
-        pts, phi = np.asarray(pts), np.asarray(phi)
+        raw_pts, raw_phi = self._n.textbook_joints([float(x) for x in p], [float(x) for x in t])
+        pts, phi = np.asarray(raw_pts, dtype=np.float64), np.asarray(raw_phi, dtype=np.float64)
         if np.all(np.isfinite(p)) and np.all(np.isfinite(t)) and not np.all(np.isfinite(pts)):
             # NaN is not an answer: the triple names no orientation (cos² sums above 1).
             raise InputError(f"no orientation has the angle triple {t.tolist()} rad; no joints")

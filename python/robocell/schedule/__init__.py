@@ -43,7 +43,7 @@ from robocell.schedule.results import (
 
 def _array(name: str, x: Any, ndims: tuple[int, ...], dtype: type = float) -> np.ndarray:
     try:
-        a = np.asarray(x, dtype=dtype)
+        a: np.ndarray = np.asarray(x, dtype=dtype)
     except (TypeError, ValueError) as err:
         raise InputError(f"{name}: not an array of numbers ({err})") from None
     if a.ndim not in ndims:

@@ -502,7 +502,7 @@ def _tracks(
         rid = str(rb["id"] or "")
         key = rid or "robot"
         resource = f"robot {rid}" if rid else "robot"
-        segs = []
+        segs: list[dict[str, Any]] = []
         rows = [
             g
             for g in gantt
@@ -518,8 +518,11 @@ def _tracks(
                     rows.append({"start": t, "end": t + d, "step": m.get("index")})
                     t += d
         for g in rows:
-            m = by_key.get((rid, g.get("step")))
-            s = m.get("samples") if m else None
+            found = by_key.get((rid, g.get("step")))
+            if found is None:
+                continue
+            m = found
+            s = m.get("samples")
             if not s or not s.get("t") or not s.get("q"):
                 continue
             try:
