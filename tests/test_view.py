@@ -209,8 +209,13 @@ def test_page_is_self_contained_and_jupyter_hooks(demo):
 def test_report_reasons_reach_numbers_and_side_view(demo_dict):
     page = render_html(demo_dict)
     variants = page.split('<section id="variants">', 1)[1].split("</section>", 1)[0]
-    # Every rejected variant says why: the straight variant is faster but breaks a limit.
-    assert "leaves a joint limit: elbow acceleration 327 &gt; 275 °/s²" in variants
+    # Every rejected variant says why. The straight departure/approach is slowed where the
+    # joints cannot follow the cartesian law, so it never leaves a limit; on the demo it is
+    # slower than the chosen spline in every move.
+    straight = [v for m in demo_dict["moves"] for v in m["variants"] if v["label"].startswith("straight")]
+    assert len(straight) == len(demo_dict["moves"])
+    assert all(v["rejected"].startswith("worse by the criterion: duration") for v in straight)
+    assert all(f"{v['duration']:.3f} s vs" in variants for v in straight)
     assert variants.count("worse by the criterion: duration") >= 6
     # The moves are numbered 1 … n here too (the summary's count), not by cycle step.
     assert re.findall(r"<h3>move (\d+) ", variants) == [str(k) for k in range(1, 7)]

@@ -219,8 +219,11 @@ class Equipment(_Strict):
 class MotionSpec(_Strict):
     #: Joint-spline family through the four characteristic points (any of robocell.motion).
     family: str = "4-3-4"
-    #: ``spline``: one joint spline through A_H, A_Y, A_П, A_K; ``straight``: straight cartesian
-    #: departure/approach tracked by IK and a joint cruise between A_Y and A_П.
+    #: ``spline``: one joint spline through A_H, A_Y, A_П, A_K (with ``variants`` the
+    #: straight departure/approach is compared beside the splines by the criterion);
+    #: ``straight``: every move is the straight cartesian departure/approach tracked by IK
+    #: with a joint cruise between A_Y and A_П, whatever the criterion says of the splines
+    #: (a move it cannot make fails with the reason).
     departure: Literal["spline", "straight"] = "spline"
     #: Compare the variants of §12.2 and choose the best by ``criterion``.
     variants: bool = True

@@ -92,6 +92,9 @@ class PlannedMove:
     violations: list[str] = field(default_factory=list)
     #: The robot that makes the move (its ``id`` in the cell file).
     robot: str = "R1"
+    #: Why the chosen variant was taken regardless of the criterion (``motion.departure:
+    #: straight`` asks for the straight departure/approach), else None.
+    forced_by: str | None = None
 
     @property
     def duration(self) -> float:
@@ -487,10 +490,18 @@ def _rest_to_rest(qa: Array, qb: Array, vmax: Array, amax: Array) -> Spline:
 
 
 def _line(
-    robot: Robot, start: Array, end: Array, q0: Array, lc: LoadedCell, samples: int
+    robot: Robot,
+    start: Array,
+    end: Array,
+    q0: Array,
+    lc: LoadedCell,
+    samples: int,
+    limits: tuple[Array, Array],
 ) -> tuple[Array, ...]:
     """A straight cartesian segment (trapezoidal law along it within the cell's cartesian
-    speed and acceleration) tracked by IK from q0; returns t, q, qd, qdd."""
+    speed and acceleration) tracked by IK from q0; returns t, q, qd, qdd. Where the joints
+    cannot follow that law within their limits ``(vmax, amax)`` the segment is slowed
+    uniformly in time (same path, :func:`_slowed`)."""
     ls = length_scale(lc.cell.units)
     path = CartesianPath.line(start, end)
     cs = path.sample(
@@ -501,7 +512,20 @@ def _line(
     tr = robot.track(cs.poses, cs.t, q0, solutions=False)
     if not tr.success:
         raise ConvergenceError(f"the straight segment could not be tracked: {tr.jumps[:1] or 'IK failed'}")
-    return tr.t, tr.q, tr.qd, tr.qdd
+    return _slowed(tr.t, tr.q, tr.qd, tr.qdd, *limits)
+
+
+def _slowed(t: Array, q: Array, qd: Array, qdd: Array, vmax: Array, amax: Array) -> tuple[Array, ...]:
+    """The motion q(t/k) on the same path, k = max(1, max |q̇ⱼ|/q̇maxⱼ, max √(|q̈ⱼ|/q̈maxⱼ)):
+    the smallest uniform time scaling that brings every joint within its limits (velocity
+    scales by 1/k, acceleration by 1/k²; a motion from rest to rest stays one)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        kv = np.nanmax(np.abs(qd) / vmax, initial=0.0)
+        ka = np.sqrt(np.nanmax(np.abs(qdd) / amax, initial=0.0))
+    k = max(1.0, float(kv), float(ka))
+    if not np.isfinite(k) or k == 1.0:
+        return t, q, qd, qdd
+    return t * k, q, qd / k, qdd / k**2
 
 
 def plan_straight(
@@ -537,11 +561,11 @@ def straight_motion(
 def _straight_motion(
     robot: Robot, points: list[PointSolution], vmax: Array, amax: Array, lc: LoadedCell, samples: int
 ) -> tuple[Array, Array, Array, Array]:
-    t1, q1, qd1, qdd1 = _line(robot, points[0].pose, points[1].pose, points[0].q, lc, samples)
+    t1, q1, qd1, qdd1 = _line(robot, points[0].pose, points[1].pose, points[0].q, lc, samples, (vmax, amax))
     cruise = _rest_to_rest(q1[-1], points[2].q, vmax, amax)
     tc = np.linspace(0.0, cruise.duration, samples // 2)
     q2, qd2, qdd2 = cruise.sample(tc)
-    t3, q3, qd3, qdd3 = _line(robot, points[2].pose, points[3].pose, q2[-1], lc, samples)
+    t3, q3, qd3, qdd3 = _line(robot, points[2].pose, points[3].pose, q2[-1], lc, samples, (vmax, amax))
     t = np.concatenate([t1, t1[-1] + tc[1:], t1[-1] + tc[-1] + t3[1:]])
     q = np.vstack([q1, q2[1:], q3[1:]])
     qd = np.vstack([qd1, qd2[1:], qd3[1:]])
@@ -663,8 +687,16 @@ def move_duration_bound(
     """A lower bound (s) of the duration :func:`plan_move` gives a move through ``points``:
     the shortest of its variants before any collision, limit-wandering or drive-force
     check — each family scaled per segment (never longer than uniformly, and what the
-    refinement of the chosen family gives), and the straight departure/approach when the
-    file asks for it. Those checks can only make the chosen variant slower."""
+    refinement of the chosen family gives), and the straight departure/approach when it
+    is compared. Those checks can only make the chosen variant slower. With
+    ``motion.departure: straight`` the move is the straight variant: its duration exactly
+    (or, when it cannot be tracked, the splines' bound: the move is then planned as one)."""
+    spec = lc.cell.motion
+    if spec.departure == "straight":
+        try:
+            return float(straight_motion(robot, points, vmax, amax, lc, spec.samples)[0][-1])
+        except RobocellError:
+            pass
     qs = np.array([p.q for p in points])
     best = float("inf")
     for fam in move_families(lc):
@@ -672,8 +704,7 @@ def move_duration_bound(
             best = min(best, spline_duration(fam, qs, vmax, amax, "per_segment"))
         except RobocellError:
             continue
-    spec = lc.cell.motion
-    if spec.variants or spec.departure == "straight":
+    if spec.variants:
         try:
             best = min(best, float(straight_motion(robot, points, vmax, amax, lc, spec.samples)[0][-1]))
         except RobocellError:
@@ -710,21 +741,47 @@ def plan_move(
     # every family scaled per segment (never longer than uniformly); the uniform scalings
     # join the comparison only when no per-segment one is inside the limits and clear
     pm.variants += _family_variants(pm, robot, families, qs, limits, payload, spec.samples, "per_segment")
-    if spec.variants or spec.departure == "straight":
+    forced = spec.departure == "straight"
+    straight = None
+    if spec.variants or forced:
         try:
-            v = plan_straight(robot, points, vmax, amax, payload, lc, spec.samples)
-            v.metrics["peak_force_ratio"] = _force_ratio(v, tau_max)
-            pm.variants.append(v)
+            straight = plan_straight(robot, points, vmax, amax, payload, lc, spec.samples)
+            straight.metrics["peak_force_ratio"] = _force_ratio(straight, tau_max)
+            pm.variants.append(straight)
         except RobocellError as err:
-            pm.violations.append(f"straight departure/approach: {err}")
+            # asked for, its failure fails the move (planned as the best spline, to show);
+            # only compared, it is simply not among the variants
+            if forced:
+                pm.violations.append(f"straight departure/approach (motion.departure: straight): {err}")
     if not pm.variants:
         return pm
+    if forced and straight is not None:
+        return _take_straight(pm, straight, robot, limits, checked)
     best = choose(pm.variants, lc.cell.criterion, robot, vmax, amax, checked)
     if best.collision is not None or not within_limits(best, robot, vmax, amax):
         pm.variants += _family_variants(pm, robot, families, qs, limits, payload, spec.samples, "uniform")
         best = choose(pm.variants, lc.cell.criterion, robot, vmax, amax, checked)
     pm.chosen = best
     pm.violations += limit_violations(best, robot, vmax, amax, tau_max)
+    return pm
+
+
+def _take_straight(
+    pm: PlannedMove,
+    straight: Variant,
+    robot: Robot,
+    limits: tuple[Array, Array, Array],
+    check: Callable[[Variant], None] | None,
+) -> PlannedMove:
+    """The move as the straight departure/approach the file asks for (§15 approach (3):
+    the gripper leaves and enters along the approach direction), whatever the criterion
+    says of the splines compared beside it; a collision or a limit it breaks fails the
+    move."""
+    vmax, amax, tau_max = limits
+    if check is not None:
+        check(straight)
+    pm.chosen, pm.forced_by = straight, "motion.departure: straight"
+    pm.violations += limit_violations(straight, robot, vmax, amax, tau_max)  # collision included
     return pm
 
 

@@ -546,7 +546,11 @@ def _move(pm: Any, plan: CellPlan, frames: dict[str, Any], criterion: str = "dur
                 "label": x.label,
                 **{k: (None if not np.isfinite(val) else val) for k, val in x.metrics.items()},
                 "chosen": x is v,
-                "rejected": rejection_reason(x, v, criterion, plan.robot, plan.vmax, plan.amax),
+                "rejected": (
+                    f"not straight: {pm.forced_by} asks for the straight departure/approach"
+                    if pm.forced_by and x is not v
+                    else rejection_reason(x, v, criterion, plan.robot, plan.vmax, plan.amax)
+                ),
             }
             for x in pm.variants
         ],
