@@ -71,6 +71,7 @@ def split_stations(lc: LoadedCell) -> list[Station]:
         loaded = LoadedCell(sub, lc.file, lc.marks, lc.base_dir, _remap(lc, i, r, sub, take, put))
         # the robot must also keep clear of the other robots' equipment
         loaded.foreign_boxes = equipment_boxes(c, [e for e in c.equipment if e.id not in r.serves])
+        loaded.compare = lc.compare  # a station plans the comparisons its cell asks for
         check_references(loaded)
         stations.append(Station(k, r.id, loaded, take, put))
     return stations

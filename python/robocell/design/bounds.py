@@ -26,6 +26,14 @@ Each one is a necessary condition, so a candidate it rejects could not have work
   docs/cell.md: the cycle time is the maximum circuit mean). A candidate whose bound is
   not below the best cycle time found so far cannot be better and is not planned.
 
+In a cell with several robots (``robots:``) each robot is tested with the points of its
+own station (robocell.cell.stations: the equipment it serves), its own arm and the
+operator's sides of the equipment it serves; the footprints are the whole cell's (no
+two bodies overlap, no robot base stands inside any body); the cycle-time bound is the
+largest station's, since the cell's cycle is at least each station's own (the stations
+are joined by buffers at the transfer positions, robocell.cell.linked). A rejection
+names the robot.
+
 Units: SI (m, s).
 """
 
@@ -150,6 +158,26 @@ def outside_distance(poly: np.ndarray, p: np.ndarray) -> float:
     return 0.0 if int(np.count_nonzero(up & (x > p[0]))) % 2 == 1 else dist
 
 
+@dataclass
+class RobotScreen:
+    """One robot as the cheap tests see it: ``loaded`` its one-robot cell (a station of a
+    several-robot cell, robocell.cell.stations), ``arm`` its bounds, ``scene`` the scene it
+    runs, ``region`` the polygon its base must stand in (file length units), ``sides``
+    the operator's sides of the equipment it serves, ``name`` how messages name it
+    (``""`` in a one-robot cell, else its id)."""
+
+    loaded: LoadedCell
+    arm: ArmBounds
+    scene: str
+    region: list[tuple[float, float]] | None = None
+    sides: Mapping[str, str] = field(default_factory=dict)
+    name: str = ""
+
+    @property
+    def base_words(self) -> str:
+        return f"the base of robot {self.name}" if self.name else "the robot base"
+
+
 def screen(
     lc: LoadedCell,
     arm: ArmBounds,
@@ -157,43 +185,107 @@ def screen(
     scene: str,
     regions: Mapping[str, list[tuple[float, float]]] | None = None,
 ) -> Screening:
-    """Run the cheap tests on a candidate cell (module docstring); ``regions``: the
-    polygons (file length units) the robot base (``"base"``) or an equipment's frame
+    """Run the cheap tests on a one-robot candidate cell (module docstring); ``regions``:
+    the polygons (file length units) the robot base (``"base"``) or an equipment's frame
     origin (its id) must stand in."""
-    from robocell.cell.collision import equipment_boxes
+    regions = dict(regions or {})
+    base = regions.pop("base", None)
+    return screen_robots(lc, [RobotScreen(lc, arm, scene, base, operator_sides)], regions)
 
+
+def screen_robots(
+    lc: LoadedCell,
+    robots: list[RobotScreen],
+    regions: Mapping[str, list[tuple[float, float]]] | None = None,
+) -> Screening:
+    """Run the cheap tests on a candidate cell with one or several robots: each robot
+    with the points of the equipment it serves (reach, operator's sides, its region, its
+    cycle bound), the whole cell's footprints (no two bodies overlap, no robot base
+    inside a body); ``regions``: the polygons equipment frame origins must stand in.
+    The cycle-time bound is the largest robot's bound: the cycle of a several-robot
+    cell is at least every station's own (robocell.cell.linked)."""
     c = lc.cell
     ls = length_scale(c.units)
-    base = frame_pose(c.the_robot.base, c.units)
-    o = base[:3, 3]
     reasons: list[str] = []
     violation = 0.0
-    for who, poly in (regions or {}).items():
-        at = o if who == "base" else frame_pose(lc.equipment(who).frame, c.units)[:3, 3]
-        d = outside_distance(np.asarray(poly, dtype=float) * ls, at[:2])
+    for eid, poly in (regions or {}).items():
+        d = outside_distance(
+            np.asarray(poly, dtype=float) * ls, frame_pose(lc.equipment(eid).frame, c.units)[:2, 3]
+        )
         if d > 0:
-            what = "the robot base" if who == "base" else who
-            reasons.append(f"{what} stands {d / ls:.0f} {c.units.length} outside its region (design polygon)")
+            reasons.append(f"{eid} stands {d / ls:.0f} {c.units.length} outside its region (design polygon)")
             violation += d
-    if scene == "two_grippers" and len(c.grippers) < 2:
+    bounds = []
+    for r in robots:
+        why, v, bound = _screen_robot(r, ls)
+        reasons += why
+        violation += v
+        bounds.append(bound)
+    why, v = _footprints(lc, [(r.base_words, _base_origin(r)) for r in robots])
+    reasons += why
+    violation += v
+    if reasons:
+        return Screening(False, reasons, violation)
+    return Screening(True, [], 0.0, max(bounds))
+
+
+def _base_origin(r: RobotScreen) -> np.ndarray:
+    c = r.loaded.cell
+    return frame_pose(c.the_robot.base, c.units)[:3, 3]
+
+
+def _screen_robot(r: RobotScreen, ls: float) -> tuple[list[str], float, float]:
+    """One robot's tests: its region, its gripper set, the reach of the points it
+    serves, the operator's sides; its reasons, violation (m) and cycle bound (s)."""
+    lc, c = r.loaded, r.loaded.cell
+    o = _base_origin(r)
+    unit = c.units.length
+    reasons: list[str] = []
+    violation = 0.0
+    if r.region is not None:
+        d = outside_distance(np.asarray(r.region, dtype=float) * ls, o[:2])
+        if d > 0:
+            reasons.append(f"{r.base_words} stands {d / ls:.0f} {unit} outside its region (design polygon)")
+            violation += d
+    if r.scene == "two_grippers" and len(c.grippers) < 2:
         reasons.append("the two_grippers scene needs two grippers; this gripper set has one")
-        return Screening(False, reasons, violation + 0.1)
+        return reasons, violation + 0.1, 0.0
     g = c.grippers[0]
     pts = {}
     for e in c.equipment:
         sp = station_points(e, g, c.units)
         pts[e.id] = (sp.part[:3, 3], sp.approach[:3, 3])
-    scenes = _scenes(lc, scene)
+    scenes = _scenes(lc, r.scene)
     served = {m.source for s in scenes for m in service_cycle(c, s).moves} if scenes else set(pts)
+    whose = "its base" if r.name else "the robot base"
     for eid in sorted(served):
         for name, p in zip(("part point", "approach point"), pts[eid], strict=True):
             d = float(np.linalg.norm(p - o))
-            if d > arm.reach:
+            if d > r.arm.reach:
                 reasons.append(
-                    f"the {name} of {eid} is {d / ls:.0f} {c.units.length} from the robot base, "
-                    f"beyond the arm's reach (≤ {arm.reach / ls:.0f} {c.units.length})"
+                    f"{f'robot {r.name}: ' if r.name else ''}the {name} of {eid} is {d / ls:.0f} {unit} "
+                    f"from {whose}, beyond the arm's reach (≤ {r.arm.reach / ls:.0f} {unit})"
                 )
-                violation += d - arm.reach
+                violation += d - r.arm.reach
+    for eid, side in r.sides.items():
+        E = frame_pose(lc.equipment(eid).frame, c.units)
+        side_cell = (E[:3, :3] @ direction(side))[:2]  # type: ignore[arg-type,operator]
+        beyond = float(np.dot(o[:2] - E[:2, 3], side_cell))
+        if beyond > 0:
+            reasons.append(f"{r.base_words} stands on the operator's side ({side}) of {eid}")
+            violation += beyond
+    if reasons or not scenes:
+        return reasons, violation, 0.0
+    return reasons, violation, min(_cycle_bound(lc, r.arm, s, pts) for s in scenes)
+
+
+def _footprints(lc: LoadedCell, bases: list[tuple[str, np.ndarray]]) -> tuple[list[str], float]:
+    """No two equipment bodies overlap; no robot base (words, origin) stands inside one."""
+    from robocell.cell.collision import equipment_boxes
+
+    c = lc.cell
+    reasons: list[str] = []
+    violation = 0.0
     polys = {e.id: [_polygon(b) for b in equipment_boxes(c, [e])] for e in c.equipment}
     ids = [e.id for e in c.equipment]
     for i, a in enumerate(ids):
@@ -203,20 +295,12 @@ def screen(
                     if za[1] > zb[0] and zb[1] > za[0] and not _separated(pa, pb):
                         reasons.append(f"the bodies of {a} and {b} overlap")
                         violation += 0.1
-        for pa, za in polys[a]:
-            if za[0] <= o[2] <= za[1] and _inside(pa, o[:2]):
-                reasons.append(f"the robot base stands inside the body of {a}")
-                violation += 0.1
-    for eid, side in operator_sides.items():
-        E = frame_pose(lc.equipment(eid).frame, c.units)
-        side_cell = (E[:3, :3] @ direction(side))[:2]  # type: ignore[arg-type,operator]
-        beyond = float(np.dot(o[:2] - E[:2, 3], side_cell))
-        if beyond > 0:
-            reasons.append(f"the robot base stands on the operator's side ({side}) of {eid}")
-            violation += beyond
-    if reasons:
-        return Screening(False, reasons, violation)
-    return Screening(True, [], 0.0, min(_cycle_bound(lc, arm, s, pts) for s in scenes) if scenes else 0.0)
+        for words, o in bases:
+            for pa, za in polys[a]:
+                if za[0] <= o[2] <= za[1] and _inside(pa, o[:2]):
+                    reasons.append(f"{words} stands inside the body of {a}")
+                    violation += 0.1
+    return reasons, violation
 
 
 def _scenes(lc: LoadedCell, scene: str) -> list[str]:

@@ -8,16 +8,19 @@ positions, so that whatever the planner reports about the candidate is still loc
 the user's file.
 
 :func:`check_design` is the cross-field check of the ``design:`` block (the equipment it
-names exists, the file's frames can take the values it varies, the scenes apply);
+names exists, the robots it names — by ``robots[].id`` in a several-robot cell — exist,
+the file's frames can take the values it varies, the scenes apply);
 pydantic checks the block's structure when the cell file is read.
 """
 
 from __future__ import annotations
 
 import math
-from typing import Any
+from pathlib import Path
+from typing import Any, TypeVar
 
-from robocell.cell.description import Cell, Equipment, Frame, LoadedCell
+from robocell._reader import clip
+from robocell.cell.description import Cell, Equipment, Frame, LoadedCell, RobotSpec
 from robocell.design.space import Design, variables
 
 #: The file's robot base rotation about Z when it gives none (angle units).
@@ -37,16 +40,110 @@ def the_design(lc: LoadedCell) -> Design:
 
 def check_design(lc: LoadedCell, d: Design) -> None:
     """Cross-field rules of the ``design:`` block, each broken one a located error."""
-    c = lc.cell
-    if c.robots is not None:
-        raise lc.error("design", "the design search places one robot; this cell has several (`robots`)")
-    robot = c.the_robot
+    if lc.cell.robots is None:
+        _check_one_robot(lc, d)
+    else:
+        _check_several_robots(lc, d)
+    _check_equipment(lc, d)
+    if d.scenes is not None:
+        _check_scenes(lc, d.scenes)
+    if d.grippers is not None:
+        _check_gripper_sets(lc, d)
+    if d.search.method == "cma" and not variables(d):
+        raise lc.error(
+            "design",
+            "nothing varies: give `base` (`bases`), `equipment`, `robots` (`models`) or `scenes` "
+            "ranges/choices",
+        )
+
+
+def _check_one_robot(lc: LoadedCell, d: Design) -> None:
+    robot = lc.cell.the_robot
+    if d.bases:
+        raise lc.error(
+            "design.bases", "this cell has one robot (`robot`); give the range of its base in `design.base`"
+        )
+    if d.models:
+        raise lc.error(
+            "design.models",
+            "this cell has one robot (`robot`); give the models to choose among in `design.robots`",
+        )
     if d.base is not None and d.base.rotation is not None and robot.base.rpy is not None:
         raise lc.error(
             "design.base.rotation",
             "the file gives `robot.base` as `rpy`; a rotation about Z needs `rotation`",
         )
+    for k, m in enumerate(d.robots or []):
+        _check_model(lc, f"design.robots[{k}]", m)
+
+
+def _check_several_robots(lc: LoadedCell, d: Design) -> None:
+    """Each robot's base and models are named by its id, once; the one-robot fields are refused."""
+    robots = {r.id: r for r in lc.cell.robots or []}
+    first = next(iter(robots))
+    if d.base is not None:
+        raise lc.error(
+            "design.base",
+            "this cell has several robots (`robots`); say whose base varies: "
+            f"`bases: [{{id: {first}, x: [lo, hi], …}}]`",
+        )
+    if d.robots is not None:
+        raise lc.error(
+            "design.robots",
+            "this cell has several robots (`robots`); choose each one's model: "
+            f"`models: [{{id: {first}, choices: […]}}]`",
+        )
+    if d.grippers is not None:
+        raise lc.error(
+            "design.grippers",
+            "a gripper set varies in a one-robot cell; each robot of this cell has its own "
+            "or the cell's `grippers`",
+        )
+    for key, entries in (("bases", d.bases), ("models", d.models)):
+        seen: set[str] = set()
+        for i, e in enumerate(entries):
+            p = f"design.{key}[{i}]"
+            if e.id not in robots:
+                raise lc.error(f"{p}.id", f"unknown robot `{e.id}`; the cell's robots: {', '.join(robots)}")
+            if e.id in seen:
+                raise lc.error(f"{p}.id", f"robot `{e.id}` is named twice in `design.{key}`")
+            seen.add(e.id)
+    for i, b in enumerate(d.bases):
+        if b.rotation is not None and robots[b.id].base.rpy is not None:
+            raise lc.error(
+                f"design.bases[{i}].rotation",
+                f"the file gives the base of robot {b.id} as `rpy`; a rotation about Z needs `rotation`",
+            )
+    for i, m in enumerate(d.models):
+        for k, name in enumerate(m.choices):
+            _check_model(lc, f"design.models[{i}].choices[{k}]", name)
+
+
+def _check_model(lc: LoadedCell, path: str, model: str) -> None:
+    """A model choice names a zoo robot or a robot file beside the cell file."""
+    from robocell import models
+
+    if Path(model).suffix:
+        if not (lc.base_dir / model).is_file():
+            raise lc.error(
+                path, f"no robot file `{clip(model)}` (paths are relative to the cell file's folder)"
+            )
+    elif model not in models.names():
+        raise lc.error(path, f"no robot `{clip(model)}` in the zoo; known: {', '.join(models.names())}")
+
+
+def serving_robots(cell: Cell) -> dict[str, list[str]]:
+    """Equipment id → the ids of the robots that serve it (every equipment: the one
+    robot's, in a one-robot cell)."""
+    if cell.robots is None:
+        return {e.id: [cell.the_robot.id] for e in cell.equipment}
+    return {e.id: [r.id for r in cell.robots if e.id in r.serves] for e in cell.equipment}
+
+
+def _check_equipment(lc: LoadedCell, d: Design) -> None:
+    c = lc.cell
     ids = {e.id: e for e in c.equipment}
+    owners = serving_robots(c)
     seen: set[str] = set()
     for i, e in enumerate(d.equipment):
         p = f"design.equipment[{i}]"
@@ -62,22 +159,40 @@ def check_design(lc: LoadedCell, d: Design) -> None:
             raise lc.error(
                 f"{p}.id", f"the frame of `{e.id}` is given as `rpy`; turning it about Z needs `rotation`"
             )
-    if d.scenes is not None:
-        for k, s in enumerate(d.scenes):
-            if s == "two_grippers" and len(c.grippers) != 2:
+        if e.orientation is not None and len(owners[e.id]) != 1:
+            who = " and ".join(owners[e.id]) or "no robot"
+            raise lc.error(
+                f"{p}.orientation",
+                f"`{e.id}` is served by {who}; `orientation` is relative to its robot's axes (§12): "
+                "give `rotation` (cell frame) instead",
+            )
+
+
+def _check_scenes(lc: LoadedCell, scenes: list[str]) -> None:
+    """Every scene applies to each robot that takes the cell's scene."""
+    c = lc.cell
+    if c.robots is None:
+        takers = [("the cell", len(c.grippers), bool(c.storage))]
+    else:
+        takers = [
+            (f"robot {r.id}", len(r.grippers or c.grippers), any(s in r.serves for s in c.storage))
+            for r in c.robots
+            if r.scene is None and r.order is None
+        ]
+        if not takers:
+            raise lc.error(
+                "design.scenes", "every robot has its own `scene` or `order`; no robot takes the cell's"
+            )
+    for k, s in enumerate(scenes):
+        for who, n_grippers, storage in takers:
+            if s == "two_grippers" and n_grippers != 2:
+                where = "in `grippers`" if c.robots is None else f"({who} has {n_grippers})"
+                raise lc.error(f"design.scenes[{k}]", f"the two_grippers scene needs two grippers {where}")
+            if s == "one_gripper_storage" and not storage:
+                where = "" if c.robots is None else f" among the equipment {who} serves"
                 raise lc.error(
-                    f"design.scenes[{k}]", "the two_grippers scene needs two grippers in `grippers`"
+                    f"design.scenes[{k}]", f"the one_gripper_storage scene needs `storage` positions{where}"
                 )
-            if s == "one_gripper_storage" and not c.storage:
-                raise lc.error(
-                    f"design.scenes[{k}]", "the one_gripper_storage scene needs `storage` positions"
-                )
-    if d.grippers is not None:
-        _check_gripper_sets(lc, d)
-    if d.search.method == "cma" and not variables(d):
-        raise lc.error(
-            "design", "nothing varies: give `base`, `equipment`, `robots` or `scenes` ranges/choices"
-        )
 
 
 def _frame(f: Frame, xyz: tuple[float, float, float], rotation: float | None) -> Frame:
@@ -115,19 +230,53 @@ def _check_gripper_sets(lc: LoadedCell, d: Design) -> None:
 def candidate_cell(cell: Cell, design: Design, values: dict[str, Any], fast: bool = False) -> Cell:
     """The cell of one candidate: ``cell`` with ``values`` (file units) written in.
 
-    ``fast``: the first pass of the search — the IK branch of ``robot.posture`` and the
-    file's motion family only (``robot.branch: posture``, ``motion.variants: false``)."""
-    robot = cell.the_robot
-    bx, by, bz = robot.base.xyz
-    base_xyz = (values.get("base.x", bx), values.get("base.y", by), values.get("base.z", bz))
-    base_rot = values.get("base.rotation", robot.base.rotation)
-    robot_upd: dict[str, Any] = {"base": _frame(robot.base, base_xyz, base_rot)}
-    if "robot.model" in values and values["robot.model"] != robot.model:
-        # another arm: the file's posture is the file's robot's (its joint count may differ)
-        robot_upd.update(model=values["robot.model"], posture=None)
+    ``fast``: the first pass of the search — the IK branch of each robot's ``posture``
+    and the file's motion family only (``branch: posture``, ``motion.variants: false``)."""
+    upd: dict[str, Any] = {"design": None}
+    if cell.robots is None:
+        upd["robot"] = _candidate_robot(cell.the_robot, values, "base", "robot.model", fast)
+        turned = {upd["robot"].id: upd["robot"].base.rotation}
+    else:
+        upd["robots"] = [
+            _candidate_robot(r, values, f"{r.id}.base", f"{r.id}.model", fast) for r in cell.robots
+        ]
+        turned = {r.id: r.base.rotation for r in upd["robots"]}
+    owners = serving_robots(cell)
+    rotation_of = {eid: turned[ids[0]] for eid, ids in owners.items() if len(ids) == 1}
+    upd["equipment"] = _candidate_equipment(cell, design, values, rotation_of)
+    if "scene" in values:
+        upd.update(scene=values["scene"], order=None)
+    if "grippers" in values:  # a gripper set: the file's grippers it names, in the file's order
+        ids = str(values["grippers"]).split("+")
+        upd["grippers"] = [g for g in cell.grippers if g.id in ids]
     if fast:
-        robot_upd["branch"] = "posture"
-    rot_of_robot = base_rot if base_rot is not None else _NO_ROTATION
+        upd["motion"] = cell.motion.model_copy(update={"variants": False})
+    return cell.model_copy(update=upd)
+
+
+R = TypeVar("R", bound=RobotSpec)
+
+
+def _candidate_robot(robot: R, values: dict[str, Any], base: str, model: str, fast: bool) -> R:
+    """One robot with its candidate values: ``{base}.x`` … and ``model`` keys of ``values``."""
+    bx, by, bz = robot.base.xyz
+    xyz = (values.get(f"{base}.x", bx), values.get(f"{base}.y", by), values.get(f"{base}.z", bz))
+    upd: dict[str, Any] = {
+        "base": _frame(robot.base, xyz, values.get(f"{base}.rotation", robot.base.rotation))
+    }
+    if model in values and values[model] != robot.model:
+        # another arm: the file's posture is the file's robot's (its joint count may differ)
+        upd.update(model=values[model], posture=None)
+    if fast:
+        upd["branch"] = "posture"
+    return robot.model_copy(update=upd)
+
+
+def _candidate_equipment(
+    cell: Cell, design: Design, values: dict[str, Any], rotation_of: dict[str, float | None]
+) -> list[Equipment]:
+    """The equipment with its candidate places and orientations; ``rotation_of``: the
+    base rotation of the robot serving each piece (for ``orientation``, §12)."""
     spaces = {e.id: e for e in design.equipment}
     equipment: list[Equipment] = []
     for e in cell.equipment:
@@ -147,22 +296,21 @@ def candidate_cell(cell: Cell, design: Design, values: dict[str, Any], fast: boo
             if s.arc.face_center:  # its +X toward the centre
                 rot = a + (180.0 if cell.units.angle == "deg" else math.pi)
         if f"equipment.{e.id}.orientation" in values:  # §12: axes at 0/90/180/270° to the robot's
-            rot = rot_of_robot + float(values[f"equipment.{e.id}.orientation"])
+            robot_rot = rotation_of.get(e.id)
+            rot = (robot_rot if robot_rot is not None else _NO_ROTATION) + float(
+                values[f"equipment.{e.id}.orientation"]
+            )
         rot = values.get(f"equipment.{e.id}.rotation", rot)
         equipment.append(e.model_copy(update={"frame": _frame(e.frame, (x, y, z), rot)}))
-    upd: dict[str, Any] = {
-        "robot": robot.model_copy(update=robot_upd),
-        "equipment": equipment,
-        "design": None,
-    }
-    if "scene" in values:
-        upd.update(scene=values["scene"], order=None)
-    if "grippers" in values:  # a gripper set: the file's grippers it names, in the file's order
-        ids = str(values["grippers"]).split("+")
-        upd["grippers"] = [g for g in cell.grippers if g.id in ids]
-    if fast:
-        upd["motion"] = cell.motion.model_copy(update={"variants": False})
-    return cell.model_copy(update=upd)
+    return equipment
+
+
+def robot_places(cell: Cell) -> list[dict[str, Any]]:
+    """Each robot of a cell: ``id``, ``model``, base ``xyz`` and ``rotation`` (file units)."""
+    robots = cell.robots if cell.robots is not None else [cell.the_robot]
+    return [
+        {"id": r.id, "model": r.model, "xyz": list(r.base.xyz), "rotation": r.base.rotation} for r in robots
+    ]
 
 
 def candidate_loaded(lc: LoadedCell, cell: Cell) -> LoadedCell:

@@ -4,8 +4,9 @@
 field positions and directory); it pickles, so it travels to Dask workers and process
 pools, and each worker rebuilds the :class:`LoadedCell` once per context (cached by the
 context's digest). :func:`evaluate` screens the candidate with the cheap tests
-(robocell.design.bounds), then plans, verifies and times it with
-:func:`robocell.cell.plan_cell` and measures the objective (robocell.design.objective).
+(robocell.design.bounds; each robot of a several-robot cell on its station), then
+plans, verifies and times it with :func:`robocell.cell.plan_cell` and measures the
+objective (robocell.design.objective).
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from robocell.cell.description import Cell, LoadedCell
-from robocell.design.bounds import ArmBounds, arm_bounds, screen
+from robocell.design.bounds import ArmBounds, RobotScreen, Screening, arm_bounds, screen, screen_robots
 from robocell.design.candidate import candidate_cell, candidate_loaded
 from robocell.design.objective import Evaluation, footprint_area, plan_metrics
 from robocell.design.space import Design, candidate_key
@@ -43,7 +44,7 @@ class Context:
 
 
 _LOADED: dict[str, LoadedCell] = {}
-_ARMS: dict[tuple[str, str], ArmBounds] = {}
+_ARMS: dict[tuple[str, str, str], ArmBounds] = {}
 
 
 def context_cell(ctx: Context) -> LoadedCell:
@@ -57,11 +58,50 @@ def context_cell(ctx: Context) -> LoadedCell:
 
 
 def design_regions(design: Design) -> dict[str, list[tuple[float, float]]]:
-    """The polygon regions of a ``design:`` block: ``"base"`` and equipment ids."""
+    """The polygon regions of a ``design:`` block: ``"base"`` (a one-robot cell's) and
+    equipment ids (each robot's of a several-robot cell: :func:`base_regions`)."""
     out = {e.id: e.polygon for e in design.equipment if e.polygon is not None}
     if design.base is not None and design.base.polygon is not None:
         out["base"] = design.base.polygon
     return out
+
+
+def base_regions(design: Design) -> dict[str, list[tuple[float, float]]]:
+    """Robot id → the polygon its base must stand in (``design.bases[].polygon``)."""
+    return {b.id: b.polygon for b in design.bases if b.polygon is not None}
+
+
+def _arm(ctx: Context, lc: LoadedCell) -> ArmBounds:
+    """The arm bounds of a one-robot cell's robot, once per worker, context and robot."""
+    r = lc.cell.the_robot
+    key = (ctx.digest, r.id, r.model)
+    if key not in _ARMS:
+        _ARMS[key] = arm_bounds(lc)
+    return _ARMS[key]
+
+
+def screen_candidate(ctx: Context, lc: LoadedCell, design: Design) -> Screening:
+    """The cheap tests of a candidate cell (robocell.design.bounds): its robot, or each
+    robot of a several-robot cell on its own station."""
+    sides = {e.id: e.operator_side for e in design.equipment if e.operator_side is not None}
+    regions = design_regions(design)
+    if lc.cell.robots is None:
+        return screen(lc, _arm(ctx, lc), sides, lc.cell.scene, regions)
+    from robocell.cell.stations import split_stations
+
+    own = base_regions(design)
+    robots = [
+        RobotScreen(
+            st.loaded,
+            _arm(ctx, st.loaded),
+            st.cell.scene,
+            own.get(st.robot_id),
+            {e: s for e, s in sides.items() if any(x.id == e for x in st.cell.equipment)},
+            st.robot_id,
+        )
+        for st in split_stations(lc)
+    ]
+    return screen_robots(lc, robots, regions)
 
 
 def evaluate(ctx: Context, values: dict[str, Any], stage: str, best: float | None) -> dict[str, Any]:
@@ -79,11 +119,7 @@ def evaluate(ctx: Context, values: dict[str, Any], stage: str, best: float | Non
         cell = candidate_cell(lc0.cell, design, values, fast=fast)
         lc = candidate_loaded(lc0, cell)
         lc.compare = not fast  # the first pass only ranks: no report reads the comparisons
-        arm_key = (ctx.digest, cell.the_robot.model)
-        if arm_key not in _ARMS:
-            _ARMS[arm_key] = arm_bounds(lc)
-        sides = {e.id: e.operator_side for e in design.equipment if e.operator_side is not None}
-        scr = screen(lc, _ARMS[arm_key], sides, cell.scene, design_regions(design))
+        scr = screen_candidate(ctx, lc, design)
     except (RobocellError, ValueError) as err:
         return Evaluation(
             key, values, "failed", reasons=[str(err)], stage=stage, seconds=time.perf_counter() - t0
@@ -117,9 +153,23 @@ def _plan(lc: LoadedCell, key: str, values: dict[str, Any], stage: str, bound: f
     ct = float(r.timing.cycle_time) if r.timing is not None else None
     if r.ok:
         return Evaluation(key, values, "ok", ct, metrics, [], bound, stage)
-    reasons = [f"{f.what} ({f.where}): {f.reason}" for f in r.plan.failures]
+    return Evaluation(key, values, "failed", ct, metrics, failure_reasons(r), bound, stage)
+
+
+def failure_reasons(r: Any) -> list[str]:
+    """Why a planned cell (one robot or several) is not ok: the plan's failures (each
+    robot's, named), the logic's first messages, the missing cycle time."""
+    several = len(r.robots) > 1
+    reasons = [
+        f"{f'robot {rid}: ' if several else ''}{f.what} ({f.where}): {f.reason}"
+        for rid, x in r.robots.items()
+        for f in x.plan.failures
+    ]
     if not getattr(r.verification, "ok", False):
         reasons += list(getattr(r.verification, "messages", []))[:3] or ["the cell logic does not verify"]
+    if several and not all(r.exclusive_zones.values()):
+        reasons.append("two robots may be inside a transfer position's zone at once")
     if r.timing is None:
-        reasons.append("the cycle could not be timed")
-    return Evaluation(key, values, "failed", ct, metrics, reasons, bound, stage)
+        why = getattr(r, "timing_error", None)
+        reasons.append(f"the cycle could not be timed: {why}" if why else "the cycle could not be timed")
+    return reasons

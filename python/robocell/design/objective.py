@@ -9,8 +9,8 @@ Pareto front (§12.2 asks for the variants to be compared by several criteria):
   the net ∫ τ·q̇ dt of a closed cycle is only the change of potential energy, about zero.
 * ``peak_force`` — the largest drive force over its effort limit (NaN without limits).
 * ``joint_travel`` — Σ_moves Σ_j |Δq_j| along the chosen motions (rad, m for prismatic).
-* ``footprint_area`` — m², the convex hull (seen from above) of the robot base, every
-  part point and every corner of the equipment bodies.
+* ``footprint_area`` — m², the convex hull (seen from above) of the robot base (every
+  robot's), every part point and every corner of the equipment bodies.
 """
 
 from __future__ import annotations
@@ -105,10 +105,11 @@ class Evaluation:
 
 
 def plan_metrics(result: Any) -> dict[str, float]:
-    """Energy, peak force ratio and joint travel of a planned one-robot cell (SI)."""
+    """Energy, peak force ratio and joint travel of a planned cell (SI): summed over
+    every robot's moves, the peak over every robot's drives."""
     energy = travel = 0.0
     peak = float("nan")
-    for pm in result.plan.moves:
+    for pm in result.moves:
         v = pm.chosen
         if v is None:
             continue
@@ -123,10 +124,12 @@ def plan_metrics(result: Any) -> dict[str, float]:
 
 
 def footprint_area(lc: LoadedCell) -> float:
-    """The convex hull area (m²) of the layout seen from above (module docstring)."""
+    """The convex hull area (m²) of the layout seen from above (module docstring), every
+    robot's base included."""
     c = lc.cell
     ls = length_scale(c.units)
-    pts = [frame_pose(c.the_robot.base, c.units)[:2, 3]]
+    robots = c.robots if c.robots is not None else [c.the_robot]
+    pts = [frame_pose(r.base, c.units)[:2, 3] for r in robots]
     for e in c.equipment:
         E = frame_pose(e.frame, c.units)
         pts.append((E @ np.append(np.asarray(e.point) * ls, 1.0))[:2])

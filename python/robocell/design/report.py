@@ -1,8 +1,9 @@
 """The design report: ``DIR/index.html`` (the outcome, the cell as written against the
-best, the Pareto plot, the top candidates, a heat map of the cycle time over the robot
-base position), ``DIR/design.json`` (every candidate), ``DIR/best_cell.yaml`` (the best
-layout as a cell file — the user's file is never overwritten) and ``DIR/best/`` (that
-file planned by ``cell run``: its full report).
+best, each robot's model and base as written and in the best layout, the Pareto plot,
+the top candidates, a heat map of the cycle time over each robot's base position),
+``DIR/design.json`` (every candidate), ``DIR/best_cell.yaml`` (the best layout as a cell
+file — the user's file is never overwritten) and ``DIR/best/`` (that file planned by
+``cell run``: its full report).
 """
 
 from __future__ import annotations
@@ -21,17 +22,19 @@ from robocell.yaml_out import dump_yaml
 
 
 def best_cell_text(result: DesignResult, out_dir: Path) -> str | None:
-    """The best layout as a cell file (YAML) for ``out_dir``, None when nothing works.
-    A robot file named relative to the cell file is named relative to ``out_dir``."""
+    """The best layout as a cell file (YAML) for ``out_dir``, None when nothing works
+    (each robot's base and model written into its ``robots[]`` entry in a several-robot
+    cell). A robot file named relative to the cell file is named relative to ``out_dir``."""
     if result.best is None:
         return None
     lc = result.loaded
     cell = candidate_cell(lc.cell, result.design, result.best.values)
     data = cell.model_dump(mode="json", exclude_unset=True, exclude={"design"})
-    model = cell.the_robot.model
-    path = lc.base_dir / model
-    if path.suffix and path.exists():
-        data["robot"]["model"] = os.path.relpath(path.resolve(), out_dir.resolve())
+    specs = [data["robot"]] if cell.robots is None else data["robots"]
+    for spec in specs:
+        path = lc.base_dir / spec["model"]
+        if path.suffix and path.exists():
+            spec["model"] = os.path.relpath(path.resolve(), out_dir.resolve())
     head = (
         f"# The best layout of {lc.cell.name!r} found by `robocell cell design` "
         f"(cycle time {result.best.cycle_time:.2f} s).\n"
@@ -86,18 +89,25 @@ def pareto_svg(result: DesignResult) -> str | None:
     return _svg(fig)
 
 
-def heatmap_svg(result: DesignResult) -> str | None:
-    """The first pass's cycle time over the robot base position (x, y in file units);
-    crosses: candidates that do not work."""
-    if not any(v.target == "base.x" for v in result.variables) or not any(
-        v.target == "base.y" for v in result.variables
-    ):
+def base_prefixes(result: DesignResult) -> list[str]:
+    """The robots whose base x and y both vary: ``base`` (one robot) or ``R1.base`` …"""
+    targets = {v.target for v in result.variables}
+    robots = result.loaded.cell.robots
+    prefixes = ["base"] if robots is None else [f"{r.id}.base" for r in robots]
+    return [p for p in prefixes if f"{p}.x" in targets and f"{p}.y" in targets]
+
+
+def heatmap_svg(result: DesignResult, prefix: str = "base") -> str | None:
+    """The first pass's cycle time over a robot base position (x, y in file units; the
+    variables ``{prefix}.x``, ``{prefix}.y``); crosses: candidates that do not work."""
+    if prefix not in base_prefixes(result):
         return None
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    kx, ky = f"{prefix}.x", f"{prefix}.y"
     ev = result.evaluations
     ok = [e for e in ev if e.ok]
     bad = [e for e in ev if not e.ok]
@@ -105,8 +115,8 @@ def heatmap_svg(result: DesignResult) -> str | None:
     fig, ax = plt.subplots(figsize=(6, 5))
     if ok:
         sc = ax.scatter(
-            [e.values["base.x"] for e in ok],
-            [e.values["base.y"] for e in ok],
+            [e.values[kx] for e in ok],
+            [e.values[ky] for e in ok],
             c=[float(e.cycle_time or 0.0) for e in ok],
             cmap="viridis_r",
             s=40,
@@ -114,8 +124,8 @@ def heatmap_svg(result: DesignResult) -> str | None:
         fig.colorbar(sc, ax=ax, label="cycle time (s)")
     if bad:
         ax.scatter(
-            [e.values["base.x"] for e in bad],
-            [e.values["base.y"] for e in bad],
+            [e.values[kx] for e in bad],
+            [e.values[ky] for e in bad],
             marker="x",
             c="#c0392b",
             s=25,
@@ -124,17 +134,47 @@ def heatmap_svg(result: DesignResult) -> str | None:
         ax.legend()
     if result.best is not None:
         ax.scatter(
-            [result.best.values["base.x"]],
-            [result.best.values["base.y"]],
+            [result.best.values[kx]],
+            [result.best.values[ky]],
             marker="*",
             s=250,
             facecolors="none",
             edgecolors="k",
         )
-    ax.set_xlabel(f"robot base x ({unit})")
-    ax.set_ylabel(f"robot base y ({unit})")
+    who = "robot base" if prefix == "base" else f"robot {prefix.split('.')[0]} base"
+    ax.set_xlabel(f"{who} x ({unit})")
+    ax.set_ylabel(f"{who} y ({unit})")
     ax.set_aspect("equal", adjustable="datalim")
     return _svg(fig)
+
+
+def _heatmaps(result: DesignResult) -> str:
+    out = []
+    for p in base_prefixes(result):
+        svg = heatmap_svg(result, p)
+        who = "the robot base" if p == "base" else f"robot {p.split('.')[0]}'s base"
+        if svg:
+            out.append(f"<h2>Cycle time over {html.escape(who)} position (first pass)</h2>{svg}")
+    return "\n".join(out)
+
+
+def _robots_table(result: DesignResult) -> str:
+    """Each robot's model and base, as written and in the best layout (file units)."""
+    e = html.escape
+    rows = []
+    places = result.robots()
+    for label, key in (("as written", "as_written"), ("best", "best")):
+        for r in places[key]:
+            x, y, z = (_f(v, "{:.1f}") for v in r["xyz"])
+            rows.append(
+                f"<tr><td>{label}</td><td>{e(r['id'])}</td><td>{e(r['model'])}</td><td>{x}</td><td>{y}</td>"
+                f"<td>{z}</td><td>{_f(r['rotation'], '{:.1f}')}</td></tr>"
+            )
+    unit = result.loaded.cell.units
+    return (
+        f"<table><tr><th></th><th>robot</th><th>model</th><th>base x ({e(unit.length)})</th>"
+        f"<th>y</th><th>z</th><th>rotation ({e(unit.angle)})</th></tr>{''.join(rows)}</table>"
+    )
 
 
 def _f(x: Any, fmt: str = "{:.2f}") -> str:
@@ -167,7 +207,7 @@ def render_design_html(result: DesignResult, best_report: str | None) -> str:
             + "</tr>"
         )
     hc = "".join(f"<th>{e(c)}</th>" for c in crit)
-    pareto, heat = pareto_svg(r), heatmap_svg(r)
+    pareto, heat = pareto_svg(r), _heatmaps(r)
     link = (
         f'<p>The best layout planned in full: <a href="{e(best_report)}">its cell report</a>, '
         f'file <a href="best_cell.yaml">best_cell.yaml</a>.</p>'
@@ -185,6 +225,8 @@ svg{{max-width:100%;height:auto}}</style></head><body>
 {link}
 <h2>The cell as written against the best (planned in full)</h2>
 <table><tr><th></th><th>cycle time (s)</th><th>status</th>{hc}</tr>{comp}</table>
+<h2>The robots</h2>
+{_robots_table(r)}
 <h2>Search</h2>
 <p>{e(r.design.search.method)}, seed {r.design.search.seed}: {st.get("candidates")} candidates ({e(counts)}),
 {st.get("planned_here")} evaluated in this run, {st.get("from_store")} taken from the store,
@@ -197,7 +239,7 @@ stopped by {e(str(st.get("stopped_by")))}.</p>
 <th>why not</th></tr>
 {"".join(rows)}</table>
 {"<h2>Pareto front (first pass)</h2>" + pareto if pareto else ""}
-{"<h2>Cycle time over the robot base position (first pass)</h2>" + heat if heat else ""}
+{heat}
 </body></html>
 """
 

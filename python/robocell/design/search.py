@@ -44,7 +44,7 @@ from typing import Any
 import numpy as np
 
 from robocell.cell.description import LoadedCell, load_cell
-from robocell.design.candidate import the_design
+from robocell.design.candidate import candidate_cell, robot_places, the_design
 from robocell.design.evaluate import Context, evaluate
 from robocell.design.executor import Runner, make_runner
 from robocell.design.objective import Evaluation, pareto_front
@@ -107,6 +107,13 @@ class DesignResult:
         words = ", ".join(f"{n} {k}" for k, n in sorted(counts.items()))
         return f"no candidate works ({words}); the most common reason: {common}"
 
+    def robots(self) -> dict[str, list[dict[str, Any]]]:
+        """Each robot's model and base (file units) as written and in the best layout
+        (``best`` empty when nothing works)."""
+        c = self.loaded.cell
+        best = candidate_cell(c, self.design, self.best.values) if self.best is not None else None
+        return {"as_written": robot_places(c), "best": robot_places(best) if best is not None else []}
+
     def to_dict(self) -> dict[str, Any]:
         return {
             "cell": self.loaded.cell.name,
@@ -125,6 +132,7 @@ class DesignResult:
             "criteria": self.criteria,
             "message": self.message(),
             "best": self.best.to_dict() if self.best else None,
+            "robots": self.robots(),
             "as_written": self.as_written.to_dict(),
             "improvement": self.improvement,
             "top": [e.to_dict() for e in self.top],

@@ -1,8 +1,9 @@
 """The ``design:`` block of a cell file and the encoding of its candidates.
 
 The block says what may vary in the layout (the textbook's variants of §11–§12: the
-robot's place, each machine's place and orientation — axes at 0°, 90°, 180° or 270° to
-the robot's, §12 —, the robot model, the service scene), which secondary criteria form
+robot's place — each robot's in a cell with several (``bases``) —, each machine's place
+and orientation — axes at 0°, 90°, 180° or 270° to the robot's, §12 —, the robot model
+(each robot's: ``models``), the service scene), which secondary criteria form
 the Pareto front, and how the search runs. Lengths and angles are in the cell file's
 ``units``; :func:`decode` turns a point of the unit cube into the values of one
 candidate (still in file units: the candidate cell is a copy of the file's cell with
@@ -97,6 +98,21 @@ class BaseSpace(_Strict):
         return self
 
 
+class RobotBaseSpace(BaseSpace):
+    """Where one robot of a several-robot cell may stand: ``id`` (one of the cell's
+    ``robots[].id``) and the fields of ``design.base``."""
+
+    id: str
+
+
+class RobotModels(_Strict):
+    """The models one robot of a several-robot cell may be: ``id`` (one of the cell's
+    ``robots[].id``) and ``choices`` (zoo names or robot files relative to the cell file)."""
+
+    id: str
+    choices: list[str] = Field(min_length=1)
+
+
 class Arc(_Strict):
     """A place on an arc of the layout scheme (§11.2, figs. 11.5–11.9: equipment on a
     circle about the robot): ``center`` (cell frame, length units), ``radius`` (a number
@@ -184,10 +200,16 @@ class SearchSpec(_Strict):
 class Design(_Strict):
     """The ``design:`` block of a cell file (robocell.design; docs/design.md)."""
 
+    #: Where the robot of a one-robot cell (``robot:``) may stand.
     base: BaseSpace | None = None
+    #: Where each robot of a several-robot cell (``robots:``) may stand, by robot id.
+    bases: list[RobotBaseSpace] = Field(default_factory=list)
     equipment: list[EquipmentSpace] = Field(default_factory=list)
-    #: Robot models to choose among (zoo names or robot files relative to the cell file).
+    #: Robot models to choose among (zoo names or robot files relative to the cell file),
+    #: for a one-robot cell.
     robots: list[str] | None = Field(None, min_length=1)
+    #: The models each robot of a several-robot cell may be, by robot id.
+    models: list[RobotModels] = Field(default_factory=list)
     #: Service scenes to choose among (each must apply to the cell; `optimal`: the
     #: service-order optimiser's order for the candidate's layout).
     scenes: list[SceneName] | None = Field(None, min_length=1)
@@ -200,7 +222,7 @@ class Design(_Strict):
 @dataclass(frozen=True)
 class Variable:
     """One coordinate of the search space: ``path`` in the ``design:`` block (for
-    messages), ``target`` what it sets (``base.x``, ``equipment.TO1.rotation`` …),
+    messages), ``target`` what it sets (``base.x``, ``R2.base.y``, ``equipment.TO1.rotation`` …),
     ``lo``/``hi`` for a range or ``choices``."""
 
     path: str
@@ -225,15 +247,39 @@ class Variable:
 
 
 def variables(design: Design) -> list[Variable]:
-    """The coordinates of the search space, in a fixed order (base, equipment in the
-    block's order, robot model, scene)."""
+    """The coordinates of the search space, in a fixed order (the base, or each robot's
+    base in the block's order, equipment in the block's order, robot model or each
+    robot's model, scene, gripper set). A robot of a several-robot cell names its
+    variables by its id: ``R1.base.x``, ``R1.model``."""
     out: list[Variable] = []
     if design.base is not None:
-        out += _polygon_box("design.base.polygon", "base", design.base.polygon)
-        for key in ("x", "y", "z", "rotation"):
-            r = getattr(design.base, key)
-            if r is not None:
-                out.append(Variable(f"design.base.{key}", f"base.{key}", r[0], r[1]))
+        out += _base_variables("design.base", "base", design.base)
+    for i, b in enumerate(design.bases):
+        out += _base_variables(f"design.bases[{i}]", f"{b.id}.base", b)
+    out += _equipment_variables(design)
+    if design.robots is not None:
+        out.append(Variable("design.robots", "robot.model", choices=tuple(design.robots)))
+    for i, m in enumerate(design.models):
+        out.append(Variable(f"design.models[{i}].choices", f"{m.id}.model", choices=tuple(m.choices)))
+    if design.scenes is not None:
+        out.append(Variable("design.scenes", "scene", choices=tuple(design.scenes)))
+    if design.grippers is not None:
+        sets = tuple(gripper_set(s) for s in design.grippers)
+        out.append(Variable("design.grippers", "grippers", choices=sets))
+    return out
+
+
+def _base_variables(path: str, target: str, base: BaseSpace) -> list[Variable]:
+    out = _polygon_box(f"{path}.polygon", target, base.polygon)
+    for key in ("x", "y", "z", "rotation"):
+        r = getattr(base, key)
+        if r is not None:
+            out.append(Variable(f"{path}.{key}", f"{target}.{key}", r[0], r[1]))
+    return out
+
+
+def _equipment_variables(design: Design) -> list[Variable]:
+    out: list[Variable] = []
     for i, e in enumerate(design.equipment):
         p = f"design.equipment[{i}]"
         out += _polygon_box(f"{p}.polygon", f"equipment.{e.id}", e.polygon)
@@ -249,13 +295,6 @@ def variables(design: Design) -> list[Variable]:
             if isinstance(e.arc.radius, tuple):
                 out.append(Variable(f"{p}.arc.radius", f"equipment.{e.id}.radius", *e.arc.radius))
             out.append(Variable(f"{p}.arc.angle", f"equipment.{e.id}.angle", *e.arc.angle))
-    if design.robots is not None:
-        out.append(Variable("design.robots", "robot.model", choices=tuple(design.robots)))
-    if design.scenes is not None:
-        out.append(Variable("design.scenes", "scene", choices=tuple(design.scenes)))
-    if design.grippers is not None:
-        sets = tuple(gripper_set(s) for s in design.grippers)
-        out.append(Variable("design.grippers", "grippers", choices=sets))
     return out
 
 
