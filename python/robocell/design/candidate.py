@@ -96,8 +96,8 @@ def _check_several_robots(lc: LoadedCell, d: Design) -> None:
     if d.grippers is not None:
         raise lc.error(
             "design.grippers",
-            "a gripper set varies in a one-robot cell; each robot of this cell has its own "
-            "or the cell's `grippers`",
+            "gripper sets are searched for a one-robot cell only; here each robot takes its own "
+            "`grippers` or the cell's",
         )
     for key, entries in (("bases", d.bases), ("models", d.models)):
         seen: set[str] = set()
