@@ -3,7 +3,7 @@ Dask LocalCluster of 1 and 2 workers (measured in one run, so their ratio is on 
 machine load), Dask's per-task overhead, and on every bundled example cell its designed
 cycle time against the file as written.
 
-    python bench/design_bench.py [--budget N] [--skip-examples]
+    python bench/design_bench.py [--budget N] [--skip-examples] [--only-example NAME]
 
 The first pass (robot.branch: posture, no motion variants) is what is timed per
 candidate; the top candidates' full re-plan and the file as written are timed apart.
@@ -98,24 +98,31 @@ def speed(budget: int) -> None:
     print(f"  speed-up of 2 workers over 1: {rates[2] / rates[1]:.2f}x")
 
 
-def examples() -> None:
+def _base_space(lc: LoadedCell) -> dict:
+    """Every robot's base free within ±100 mm (10 cm, 0.1 m) of the file's: ``base`` of a
+    one-robot cell, ``bases`` by robot id of a several-robot one."""
+    u = lc.cell.units.length
+    d = 100.0 if u == "mm" else (10.0 if u == "cm" else 0.1)
+
+    def box(r) -> dict:
+        x, y, _ = r.base.xyz
+        return {"x": [x - d, x + d], "y": [y - d, y + d]}
+
+    if lc.cell.robots is None:
+        return {"base": box(lc.cell.the_robot)}
+    return {"bases": [{"id": r.id, **box(r)} for r in lc.cell.robots]}
+
+
+def examples(only: str | None = None) -> None:
     print(
-        "bundled example cells: base free within ±100 mm of the file's (3 x 3 grid), designed vs as written"
+        "bundled example cells: every robot's base free within ±100 mm of the file's "
+        "(3 x 3 grid per robot), designed vs as written"
     )
     for path in sorted((ROOT / "examples" / "cells").glob("*.yaml")):
-        lc = load_cell(path)
-        if lc.cell.robots is not None:
-            print(f"  {path.name:28} several robots: the design search places one robot (not applicable)")
+        if only is not None and path.stem != only:
             continue
-        x, y, _ = lc.cell.the_robot.base.xyz
-        s = {"length": lc.cell.units.length}
-        d = 100.0 if s["length"] == "mm" else (10.0 if s["length"] == "cm" else 0.1)
-        design = Design.model_validate(
-            {
-                "base": {"x": [x - d, x + d], "y": [y - d, y + d]},
-                "search": {"method": "grid", "grid": 3, "top": 2},
-            }
-        )
+        lc = load_cell(path)
+        design = Design.model_validate({**_base_space(lc), "search": {"method": "grid", "grid": 3, "top": 2}})
         dl = LoadedCell(lc.cell.model_copy(update={"design": design}), lc.file, lc.marks, lc.base_dir)
         t = time.perf_counter()
         r = design_search(dl)
@@ -128,7 +135,11 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--budget", type=int, default=40)
     ap.add_argument("--skip-examples", action="store_true")
+    ap.add_argument("--only-example", metavar="NAME", help="only this example cell (stem), no speed runs")
     a = ap.parse_args()
+    if a.only_example:
+        examples(a.only_example)
+        return
     speed(a.budget)
     if not a.skip_examples:
         examples()

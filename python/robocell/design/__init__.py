@@ -1,7 +1,7 @@
 """Layout design search (docs/design.md): what the cell file's ``design:`` block lets
-vary — the robot base, the equipment's places and orientations, the robot model, the
-scene — searched for the shortest verified cycle with a Pareto front over secondary
-criteria, in-process or on Dask.
+vary — the robot base and model (each robot's, by its id, in a cell with several robots),
+the equipment's places and orientations, the scene — searched for the shortest verified
+cycle with a Pareto front over secondary criteria, in-process or on Dask.
 
 >>> from robocell.design import design_search
 >>> r = design_search("examples/design/two_machine_design.yaml", budget=40)
