@@ -16,6 +16,7 @@ pydantic checks the block's structure when the cell file is read.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -99,15 +100,13 @@ def _check_several_robots(lc: LoadedCell, d: Design) -> None:
             "gripper sets are searched for a one-robot cell only; here each robot takes its own "
             "`grippers` or the cell's",
         )
-    for key, entries in (("bases", d.bases), ("models", d.models)):
-        seen: set[str] = set()
-        for i, e in enumerate(entries):
-            p = f"design.{key}[{i}]"
-            if e.id not in robots:
-                raise lc.error(f"{p}.id", f"unknown robot `{e.id}`; the cell's robots: {', '.join(robots)}")
-            if e.id in seen:
-                raise lc.error(f"{p}.id", f"robot `{e.id}` is named twice in `design.{key}`")
-            seen.add(e.id)
+    for key, ids in (("bases", [b.id for b in d.bases]), ("models", [m.id for m in d.models])):
+        for i, rid in enumerate(ids):
+            p = f"design.{key}[{i}].id"
+            if rid not in robots:
+                raise lc.error(p, f"unknown robot `{rid}`; the cell's robots: {', '.join(robots)}")
+            if rid in ids[:i]:
+                raise lc.error(p, f"robot `{rid}` is named twice in `design.{key}`")
     for i, b in enumerate(d.bases):
         if b.rotation is not None and robots[b.id].base.rpy is not None:
             raise lc.error(
@@ -168,7 +167,7 @@ def _check_equipment(lc: LoadedCell, d: Design) -> None:
             )
 
 
-def _check_scenes(lc: LoadedCell, scenes: list[str]) -> None:
+def _check_scenes(lc: LoadedCell, scenes: Sequence[str]) -> None:
     """Every scene applies to each robot that takes the cell's scene."""
     c = lc.cell
     if c.robots is None:
