@@ -11,7 +11,7 @@ const PUMA: &str = include_str!("../../../python/robocell/models/puma560.yaml");
 const SCARA: &str = include_str!("../../../python/robocell/models/scara.yaml");
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+    #![proptest_config(mutate::fuzz_config(256))]
 
     #[test]
     fn mutated_robot_files_are_read_or_refused(text in mutate::mutated(PUMA)) {

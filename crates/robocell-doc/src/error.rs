@@ -64,10 +64,39 @@ const MAX_PATH: usize = 80;
 
 /// `path` as shown: whole when short, `…` and its last [`MAX_PATH`] characters when long.
 fn short_path(path: &str) -> std::borrow::Cow<'_, str> {
+    // One line, always: a key of the file may hold a line break (a multi-line plain key).
+    let path: std::borrow::Cow<'_, str> = if path.contains(['\n', '\r']) {
+        path.replace('\n', "\\n").replace('\r', "\\r").into()
+    } else {
+        path.into()
+    };
     let n = path.chars().count();
     if n <= MAX_PATH {
-        return path.into();
+        return path;
     }
     let tail: String = path.chars().skip(n - MAX_PATH).collect();
     format!("…{tail}").into()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_line_break_in_a_key_or_message_stays_on_one_line() {
+        // a multi-line plain key ("8\n\nhome") ends up in the field path
+        let e = DocError {
+            file: "gen.yaml".into(),
+            line: Some(7),
+            column: Some(25),
+            path: "leg_length[1].8\nhome.position[2]".into(),
+            message: "too large\r\nreally".into(),
+        };
+        let shown = e.to_string();
+        assert!(!shown.contains(['\n', '\r']), "{shown}");
+        assert!(
+            shown.contains("at `leg_length[1].8\\nhome.position[2]`"),
+            "{shown}"
+        );
+    }
 }

@@ -1,8 +1,12 @@
 //! Bounded fuzzing of the located reader (docs/limits.md): any text, however broken,
 //! gives a document or one bounded, located error line; never a panic. The inputs
 //! are drawn from YAML's punctuation so that anchors, aliases, flow and block
-//! collections, quotes and tags meet in every combination. Fixed seed (proptest's
-//! default config reads `PROPTEST_RNG_SEED`), 512 cases: a few seconds.
+//! collections, quotes and tags meet in every combination. 512 cases from a fixed seed
+//! (`mutate::fuzz_config`; `PROPTEST_RNG_SEED` draws others): a few seconds.
+
+#[allow(dead_code)] // the mutations serve the other crates' targets; the seed serves this one
+#[path = "support/mutate.rs"]
+mod mutate;
 
 use proptest::prelude::*;
 use robocell_doc::{Document, Limits, MAX_ECHO};
@@ -58,7 +62,7 @@ fn check(text: &str, limits: &Limits) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 512, ..ProptestConfig::default() })]
+    #![proptest_config(mutate::fuzz_config(512))]
 
     #[test]
     fn any_yamlish_text_is_read_or_refused_in_one_line(text in yamlish()) {

@@ -10,7 +10,7 @@ use robocell_motion::plan::parse_plan;
 const PICK: &str = include_str!("../../../examples/plans/pick_434.yaml");
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+    #![proptest_config(mutate::fuzz_config(256))]
 
     #[test]
     fn mutated_plans_are_read_or_refused(text in mutate::mutated(PICK)) {

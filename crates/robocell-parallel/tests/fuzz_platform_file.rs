@@ -12,7 +12,7 @@ const GENERATED: &str = include_str!("../../../examples/platforms/generated_6_6.
 const MOTION: &str = include_str!("../../../examples/platforms/hexapod_motion.yaml");
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+    #![proptest_config(mutate::fuzz_config(256))]
 
     #[test]
     fn mutated_platforms_are_read_or_refused(text in mutate::mutated(HEXAPOD)) {

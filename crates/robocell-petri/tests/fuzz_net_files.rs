@@ -11,7 +11,7 @@ const NET: &str = include_str!("../../../examples/nets/multi_position_cell.yaml"
 const PNML: &str = include_str!("../../../examples/nets/pnml/philosophers3_mcc_dialect.pnml");
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+    #![proptest_config(mutate::fuzz_config(256))]
 
     #[test]
     fn mutated_yaml_nets_are_read_or_refused(text in mutate::mutated(NET)) {

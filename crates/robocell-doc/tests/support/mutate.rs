@@ -4,6 +4,27 @@
 //! into a parser than random bytes, which mostly fail at the first character.
 
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
+
+/// The seed of the fuzz targets in `make test`: the same inputs on every run, so a red
+/// CI is a change of the code, not of the draw.
+pub const FUZZ_SEED: u64 = 20_261_217;
+
+/// A fuzz target's config: `cases` inputs from [`FUZZ_SEED`], or from the seed given in
+/// `PROPTEST_RNG_SEED` (proptest's own variable) to explore others, e.g.
+/// `PROPTEST_RNG_SEED=$RANDOM cargo test -p robocell-core --test integration fuzz`.
+pub fn fuzz_config(cases: u32) -> ProptestConfig {
+    let base = ProptestConfig::default(); // reads the PROPTEST_* variables
+    let rng_seed = match base.rng_seed {
+        RngSeed::Random => RngSeed::Fixed(FUZZ_SEED),
+        given => given,
+    };
+    ProptestConfig {
+        cases,
+        rng_seed,
+        ..base
+    }
+}
 
 const TOKENS: &[&str] = &[
     "",
