@@ -85,8 +85,9 @@ def check_rigid(a: Array, what: str = "T") -> Array:
     batch = a.reshape(-1, 4, 4)
     r = batch[:, :3, :3]
     row_err = np.abs(batch[:, 3] - (0.0, 0.0, 0.0, 1.0)).max(axis=1)
-    orth_err = np.abs(np.swapaxes(r, 1, 2) @ r - np.eye(3)).max(axis=(1, 2))
-    det = np.linalg.det(r)
+    with np.errstate(invalid="ignore"):  # a non-finite matrix is refused below, in words
+        orth_err = np.abs(np.swapaxes(r, 1, 2) @ r - np.eye(3)).max(axis=(1, 2))
+        det = np.linalg.det(r)
     bad = ~np.isfinite(batch).all(axis=(1, 2)) | (row_err > 1e-9) | (orth_err > RIGID_TOLERANCE) | (det < 0)
     if bad.any():  # the first bad matrix, in words (vectorised test, scalar message)
         k = int(np.argmax(bad))
