@@ -4,6 +4,7 @@
 #   make bench  benchmarks: Rust criterion kernels + Python side-by-side with peers
 #   make check  the quick loop: cargo fmt --check, clippy, ruff (no build of the extension)
 #   make lint   check + the stub and schema checks (needs the extension)
+#   make fuzz   the fuzz targets and property tests with new random inputs (make test's are fixed)
 #
 # One cargo profile, `develop` (Cargo.toml: release without fat LTO, parallel codegen,
 # debug assertions and overflow checks), is shared by the extension that `make develop`
@@ -20,7 +21,7 @@ PROFILE := develop
 export PATH := $(CURDIR)/$(VENV)/bin:$(PATH)
 
 .PHONY: demo test test-rust test-python check lint bench bench-rust bench-python develop develop-release setup schema clean \
-	rust-libs run-rust-tests run-python-tests run-checks run-lints
+	rust-libs run-rust-tests run-python-tests run-checks run-lints fuzz
 
 $(VENV)/.ready: requirements-dev.txt
 	$(PYTHON) -m venv $(VENV)
@@ -103,6 +104,16 @@ run-lints: $(AFTER_BUILD) run-checks
 	# the typed API: the package type-checks (pyproject [tool.mypy], pydantic plugin)
 	$(PY) -m mypy
 	$(PY) -m robocell.schema_gen --check
+
+# Explore: the fuzz targets from new random seeds and the property tests with new examples
+# (make test draws the same ones every run). FUZZ_ROUNDS seeds, each printed.
+FUZZ_ROUNDS ?= 20
+fuzz: develop
+	@for i in $$(seq $(FUZZ_ROUNDS)); do seed=$$(od -An -N4 -tu4 /dev/urandom | tr -d ' '); \
+		echo "PROPTEST_RNG_SEED=$$seed"; \
+		PROPTEST_RNG_SEED=$$seed $(CARGO_TEST) -q -- _or_refused || exit 1; done
+	HYPOTHESIS_PROFILE=explore $(PY) -m pytest -n auto -p no:cacheprovider \
+		tests/test_readers_fuzz.py tests/test_api_contract.py tests/test_cell_properties.py
 
 schema: develop
 	$(PY) -m robocell.schema_gen
