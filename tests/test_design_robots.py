@@ -2,7 +2,8 @@
 each robot's base and model by its id, written into its own ``robots[]`` entry, each
 robot screened on its own station, the whole cell planned, verified and timed, the best
 layout written as a cell file that ``cell run`` plans to the same cycle time, the same
-result in another process and on a 2-worker Dask LocalCluster as in-process."""
+result in another process as in-process (the Dask runner sends candidates the same way
+and is tested on a LocalCluster in tests/test_design.py)."""
 
 from __future__ import annotations
 
@@ -194,19 +195,6 @@ def test_a_several_robot_candidate_pickles_and_evaluates_in_another_process():
         there = Evaluation.from_dict(pool.submit(evaluate, ctx, values, "fast", None).result())
     assert here.ok and there.ok and here.key == there.key
     assert there.cycle_time == pytest.approx(here.cycle_time, rel=1e-12)
-
-
-def test_two_dask_workers_give_the_in_process_result(searched):
-    pytest.importorskip("dask.distributed")
-    from robocell.design.executor import local_cluster
-
-    def summary(r):
-        return [(e.key, e.status, e.cycle_time) for e in r.evaluations] + [(r.best.key, r.best.cycle_time)]
-
-    with local_cluster(2) as cluster:
-        r = design_search(searched.loaded, scheduler=cluster.scheduler_address)
-    assert r.stats["workers"] == 2 and r.stats["runner"] == "dask"
-    assert summary(r) == summary(searched)
 
 
 @pytest.mark.parametrize(
