@@ -10,24 +10,18 @@ the ratios are fair even on a noisy shared machine.
 from __future__ import annotations
 
 import platform
-import time
 from collections.abc import Callable
 
 import numpy as np
 from robocell import models
+from timing import median_seconds
 
 ROBOTS = ["puma560", "ur5", "panda"]
 
 
 def timeit(f: Callable[[], object], repeat: int = 7, number: int = 2000) -> float:
-    """Median seconds per call."""
-    best = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        for _ in range(number):
-            f()
-        best.append((time.perf_counter() - t0) / number)
-    return float(np.median(best))
+    """Median seconds per call (bench/timing.py)."""
+    return median_seconds(f, repeat, number)
 
 
 def pinocchio_model(robot):

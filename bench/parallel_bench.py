@@ -11,22 +11,16 @@ from __future__ import annotations
 
 import os
 import platform
-import time
 from collections.abc import Callable
 
 import numpy as np
 from robocell.parallel import NPod, Pose
+from timing import median_seconds
 
 
 def timeit(f: Callable[[], object], repeat: int = 7, number: int = 1) -> float:
-    """Median seconds per call."""
-    runs = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        for _ in range(number):
-            f()
-        runs.append((time.perf_counter() - t0) / number)
-    return float(np.median(runs))
+    """Median seconds per call (bench/timing.py)."""
+    return median_seconds(f, repeat, number)
 
 
 def numpy_ik(base: np.ndarray, plat: np.ndarray, rows: np.ndarray) -> np.ndarray:

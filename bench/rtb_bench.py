@@ -8,26 +8,18 @@ Run: ``python bench/rtb_bench.py`` from the repository root.
 
 from __future__ import annotations
 
-import statistics
 import tempfile
-import time
 from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 from robocell import Pose, Robot, models, motion
+from timing import median_seconds
 
 
 def median_us(fn: Callable[[], object], repeat: int = 7, number: int = 200) -> float:
-    """Median over ``repeat`` runs of the mean time of ``number`` calls, µs."""
-    fn()
-    runs = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        for _ in range(number):
-            fn()
-        runs.append((time.perf_counter() - t) / number)
-    return statistics.median(runs) * 1e6
+    """Median over ``repeat`` runs of the mean time of ``number`` calls, µs (bench/timing.py)."""
+    return median_seconds(fn, repeat, number) * 1e6
 
 
 def main() -> None:

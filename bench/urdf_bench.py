@@ -12,14 +12,13 @@ from __future__ import annotations
 
 import importlib.metadata
 import platform
-import time
 import warnings
 from collections.abc import Callable
 from pathlib import Path
 
-import numpy as np
 import robocell
 from robocell.errors import ModelWarning
+from timing import median_seconds
 
 FILES = [
     ("ur_description/urdf/ur5_robot.urdf", None),
@@ -30,14 +29,8 @@ FILES = [
 
 
 def timeit(f: Callable[[], object], repeat: int = 5, number: int = 10) -> float:
-    """Median seconds per call."""
-    runs = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        for _ in range(number):
-            f()
-        runs.append((time.perf_counter() - t0) / number)
-    return float(np.median(runs))
+    """Median seconds per call (bench/timing.py)."""
+    return median_seconds(f, repeat, number)
 
 
 def main() -> None:
