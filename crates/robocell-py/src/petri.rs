@@ -169,6 +169,15 @@ fn semiflows_py(
     }
 }
 
+impl PetriNet {
+    /// A net from a parsed (or refused) description document.
+    fn from_doc(doc: Result<Document, robocell_doc::DocError>) -> PyResult<PetriNet> {
+        let doc = doc.map_err(|e| errors::doc_error(&e))?;
+        let net = petri::description::from_document(&doc).map_err(to_py)?;
+        Ok(PetriNet { net: Arc::new(net) })
+    }
+}
+
 #[pymethods]
 impl PetriNet {
     /// Read a net from .pnml, .yaml, .yml or .json.
@@ -182,9 +191,7 @@ impl PetriNet {
     #[staticmethod]
     #[pyo3(signature = (text, source = "<net>"))]
     fn from_text(text: &str, source: &str) -> PyResult<PetriNet> {
-        let doc = Document::parse(text, source).map_err(|e| errors::doc_error(&e))?;
-        let net = petri::description::from_document(&doc).map_err(to_py)?;
-        Ok(PetriNet { net: Arc::new(net) })
+        PetriNet::from_doc(Document::parse(text, source))
     }
 
     /// Build from JSON text that a program wrote (`Net.from_dict`): read by the fast
@@ -192,9 +199,7 @@ impl PetriNet {
     #[staticmethod]
     #[pyo3(signature = (text, source = "<dict>"))]
     fn from_json(text: &str, source: &str) -> PyResult<PetriNet> {
-        let doc = Document::parse_generated(text, source).map_err(|e| errors::doc_error(&e))?;
-        let net = petri::description::from_document(&doc).map_err(to_py)?;
-        Ok(PetriNet { net: Arc::new(net) })
+        PetriNet::from_doc(Document::parse_generated(text, source))
     }
 
     /// Parse PNML text.
