@@ -1,5 +1,6 @@
 //! The one error type of a document: where (file, line, column, field path) and what.
 
+use std::borrow::Cow;
 use std::fmt;
 
 /// An error in a user's file, with everything needed to find and fix it.
@@ -46,16 +47,18 @@ impl fmt::Display for DocError {
         if !self.path.is_empty() {
             write!(f, "at `{}`: ", short_path(&self.path))?;
         }
-        // One line, always: a parser's message may quote a line break of the input.
-        if self.message.contains(['\n', '\r']) {
-            write!(
-                f,
-                "{}",
-                self.message.replace('\n', "\\n").replace('\r', "\\r")
-            )
-        } else {
-            write!(f, "{}", self.message)
-        }
+        // a parser's message may quote a line break of the input
+        write!(f, "{}", one_line(&self.message))
+    }
+}
+
+/// One line, always: line breaks shown as `\n` / `\r` (a message may quote the input,
+/// a field path may hold a multi-line key).
+fn one_line(text: &str) -> Cow<'_, str> {
+    if text.contains(['\n', '\r']) {
+        text.replace('\n', "\\n").replace('\r', "\\r").into()
+    } else {
+        text.into()
     }
 }
 
@@ -63,13 +66,8 @@ impl fmt::Display for DocError {
 const MAX_PATH: usize = 80;
 
 /// `path` as shown: whole when short, `…` and its last [`MAX_PATH`] characters when long.
-fn short_path(path: &str) -> std::borrow::Cow<'_, str> {
-    // One line, always: a key of the file may hold a line break (a multi-line plain key).
-    let path: std::borrow::Cow<'_, str> = if path.contains(['\n', '\r']) {
-        path.replace('\n', "\\n").replace('\r', "\\r").into()
-    } else {
-        path.into()
-    };
+fn short_path(path: &str) -> Cow<'_, str> {
+    let path = one_line(path);
     let n = path.chars().count();
     if n <= MAX_PATH {
         return path;
